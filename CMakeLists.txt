@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(satsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SATSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SATSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SATSIM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+# Warnings are errors-in-waiting: keep them on for our code only.
+add_library(satsim_warnings INTERFACE)
+target_compile_options(satsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+if(SATSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Bullet REQUIRED)            # module mode: BULLET_INCLUDE_DIRS / BULLET_LIBRARIES
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PNG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/satsim/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(learner)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(config)
+add_subdirectory(runner)
+add_subdirectory(app)
+
+if(SATSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SATSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

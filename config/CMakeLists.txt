@@ -1,0 +1,2 @@
+add_library(satsim_config INTERFACE)
+target_link_libraries(satsim_config INTERFACE satsim_core)

@@ -1,0 +1,2 @@
+add_library(satsim_runner INTERFACE)
+target_link_libraries(satsim_runner INTERFACE satsim_core)

@@ -1,0 +1,2 @@
+add_subdirectory(gridworld)
+add_subdirectory(car)

@@ -1,0 +1,17 @@
+# One test executable per folder under test; each folder's CMakeLists adds its sources
+# to it with satsim_add_test(). Tests mirror sources: learner/x.h <-> tests/learner/x_test.cpp.
+function(satsim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main satsim_warnings)
+  target_compile_definitions(${name} PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(learner)
+add_subdirectory(gridworld)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(config)
+add_subdirectory(runner)

@@ -1,0 +1,1 @@
+# tests for config: see tests/CMakeLists.txt (satsim_add_test)

@@ -1,0 +1,1 @@
+# tests for learner: see tests/CMakeLists.txt (satsim_add_test)

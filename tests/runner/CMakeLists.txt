@@ -1,0 +1,1 @@
+# tests for runner: see tests/CMakeLists.txt (satsim_add_test)

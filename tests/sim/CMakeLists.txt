@@ -1,0 +1,1 @@
+# tests for sim: see tests/CMakeLists.txt (satsim_add_test)
