@@ -1,3 +1,16 @@
 # render: OSMesa off-screen pictures written as PNG. Never includes Bullet.
-add_library(satsim_render INTERFACE)
-target_link_libraries(satsim_render INTERFACE satsim_core)
+# GL, FreeType and libpng stay private: public headers expose plain structs only.
+add_library(satsim_render STATIC
+  image.cpp
+  png_io.cpp
+  camera.cpp
+  font_atlas.cpp
+  renderer.cpp
+  car_scene.cpp
+  hud.cpp
+  time_series.cpp
+  episode.cpp
+  gridworld_picture.cpp)
+target_link_libraries(satsim_render
+  PUBLIC satsim_core
+  PRIVATE PkgConfig::OSMESA PNG::PNG PkgConfig::FREETYPE satsim_warnings)
