@@ -1,0 +1,53 @@
+#pragma once
+// The secondary task (the paper's math questions, Section 5.2) as alternating eyes-on
+// and eyes-off glances with lognormal durations.
+//
+// Eyes-off glances: median 1.1 s, log-sd 0.45 -> mean 1.1 exp(0.45^2/2) = 1.22 s and
+// P(glance <= 2 s) = Phi(ln(2/1.1)/0.45) = 0.908. That matches in-vehicle task studies
+// (mean glances of 1-1.5 s, about 85-90 % under 2 s, a tail beyond; NHTSA's visual-manual
+// guideline asks for 85 % <= 2 s), with a 4 s cap so a rare draw cannot blind the
+// driver for ten seconds. Eyes-on intervals: median 3 s, log-sd 0.6 (mean 3.6 s), the
+// time to read the road and key an answer between questions.
+//
+// While eyes are off the driver's visual input is frozen and the foot holds its
+// command; the haptic channel (pedal force) stays on.
+
+#include "core/rng.h"
+
+namespace satsim::car {
+
+struct LognormalSeconds {
+  double median_s = 1.0;
+  double log_sd = 0.5;   // sd of ln(duration)
+  double min_s = 0.1;    // draws are clamped to [min_s, max_s]
+  double max_s = 10.0;
+};
+
+struct DistractionParams {
+  bool enabled = false;
+  LognormalSeconds eyes_off = {1.1, 0.45, 0.2, 4.0};
+  LognormalSeconds eyes_on = {3.0, 0.6, 0.5, 15.0};
+};
+
+// One draw: clamp(median * exp(log_sd * N(0,1)), min_s, max_s).
+double draw_duration_s(const LognormalSeconds& d, Rng& rng);
+
+// Mutable glance state. Starts eyes on with a drawn interval (or always on if disabled).
+class Distraction {
+ public:
+  Distraction(const DistractionParams& params, Rng& rng);
+
+  // Advances by dt_s; returns whether the eyes are on the road during this step.
+  bool step(double dt_s, Rng& rng);
+  bool eyes_on() const { return eyes_on_; }
+  double remaining_s() const { return remaining_s_; }
+
+ private:
+  DistractionParams params_;
+  bool eyes_on_ = true;
+  double remaining_s_ = 0.0;
+};
+
+void check_distraction_params(const DistractionParams& p);
+
+}  // namespace satsim::car

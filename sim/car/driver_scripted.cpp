@@ -1,0 +1,144 @@
+#include "sim/car/driver_scripted.h"
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+
+namespace satsim::car {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+// Index of the segment [i, i+1] holding t, for a trace with at least two points.
+template <typename Points>
+std::size_t segment_of(const Points& points, double t) {
+  auto it = std::upper_bound(points.begin(), points.end(), t,
+                             [](double x, const auto& p) { return x < p.time_s; });
+  const auto i = static_cast<std::size_t>(it - points.begin());
+  return std::clamp<std::size_t>(i, 1, points.size() - 1) - 1;
+}
+
+}  // namespace
+
+std::vector<PedalTracePoint> parse_pedal_trace_csv(std::string_view text, const std::string& file) {
+  static constexpr const char* kNames[] = {"time_s", "pedal_position", "brake"};
+  std::vector<PedalTracePoint> trace;
+  std::size_t pos = 0;
+  int line = 0;
+  bool header_allowed = true;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view raw = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    const std::string_view row = trim(raw);
+    if (row.empty() || row.front() == '#') continue;
+    if (header_allowed && (row == "time_s,pedal_position" || row == "time_s,pedal_position,brake")) {
+      header_allowed = false;
+      continue;
+    }
+    header_allowed = false;
+    double values[3] = {0.0, 0.0, 0.0};
+    std::size_t start = 0;
+    int count = 0;
+    while (true) {
+      std::size_t stop = row.find(',', start);
+      if (stop == std::string_view::npos) stop = row.size();
+      const int column = static_cast<int>(row.data() - raw.data() + start) + 1;
+      if (count == 3) throw InputError({file, line, column}, "row", "more than 3 fields (time_s,pedal_position[,brake])");
+      const std::string_view field = trim(row.substr(start, stop - start));
+      const char* last = field.data() + field.size();
+      auto res = std::from_chars(field.data(), last, values[count]);
+      if (field.empty() || res.ec != std::errc() || res.ptr != last) {
+        throw InputError({file, line, column}, kNames[count], "not a number: \"" + std::string(field) + "\"");
+      }
+      if (count > 0 && !(values[count] >= 0.0 && values[count] <= 1.0)) {
+        throw InputError({file, line, column}, kNames[count], "must be in [0, 1], got " + std::string(field));
+      }
+      if (count == 0 && !trace.empty() && !(values[0] > trace.back().time_s)) {
+        throw InputError({file, line, column}, kNames[0], "times must increase");
+      }
+      ++count;
+      if (stop == row.size()) break;
+      start = stop + 1;
+    }
+    if (count < 2) {
+      throw InputError({file, line, static_cast<int>(raw.size()) + 1}, kNames[1], "missing field (time_s,pedal_position[,brake])");
+    }
+    trace.push_back({values[0], values[1], values[2]});
+  }
+  if (trace.empty()) throw InputError({file, line, 0}, "trace", "no samples");
+  return trace;
+}
+
+std::vector<PedalTracePoint> load_pedal_trace_csv(const std::filesystem::path& path) {
+  return parse_pedal_trace_csv(read_file(path), path.string());
+}
+
+PedalTracePoint pedal_trace_at(const std::vector<PedalTracePoint>& trace, double time_s) {
+  if (trace.size() == 1 || time_s <= trace.front().time_s) return trace.front();
+  if (time_s >= trace.back().time_s) return trace.back();
+  const std::size_t i = segment_of(trace, time_s);
+  const PedalTracePoint& a = trace[i];
+  const PedalTracePoint& b = trace[i + 1];
+  const double w = (time_s - a.time_s) / (b.time_s - a.time_s);
+  return {time_s, a.pedal_position + w * (b.pedal_position - a.pedal_position), a.brake + w * (b.brake - a.brake)};
+}
+
+SpeedSchedulePoint speed_schedule_at(const std::vector<SpeedSchedulePoint>& schedule, double time_s,
+                                     double* slope_mps2) {
+  if (slope_mps2 != nullptr) *slope_mps2 = 0.0;
+  if (schedule.size() == 1 || time_s <= schedule.front().time_s) return {time_s, schedule.front().speed_mps};
+  if (time_s >= schedule.back().time_s) return {time_s, schedule.back().speed_mps};
+  const std::size_t i = segment_of(schedule, time_s);
+  const SpeedSchedulePoint& a = schedule[i];
+  const SpeedSchedulePoint& b = schedule[i + 1];
+  const double slope = (b.speed_mps - a.speed_mps) / (b.time_s - a.time_s);
+  if (slope_mps2 != nullptr) *slope_mps2 = slope;
+  return {time_s, a.speed_mps + slope * (time_s - a.time_s)};
+}
+
+ScriptedDriver::ScriptedDriver(const ScriptedDriverParams& params, const VehicleParams& vehicle,
+                               const PedalParams& pedal, double dt_s)
+    : params_(params), vehicle_(vehicle), pedal_(pedal), dt_s_(dt_s),
+      placement_(params.foot_transfer_s, params.brake_margin_mps2) {
+  auto increasing = [](const auto& points) {
+    return std::adjacent_find(points.begin(), points.end(),
+                              [](const auto& a, const auto& b) { return !(a.time_s < b.time_s); }) == points.end();
+  };
+  const bool trace = params_.kind == ScriptedDriverParams::Kind::PedalTrace;
+  if (trace ? (params_.pedal_trace.empty() || !increasing(params_.pedal_trace))
+            : (params_.speed_schedule.empty() || !increasing(params_.speed_schedule))) {
+    throw std::invalid_argument("scripted driver: empty script or times that do not increase");
+  }
+}
+
+const DriverOutput& ScriptedDriver::step(const DriverObservation& obs) {
+  if (params_.kind == ScriptedDriverParams::Kind::PedalTrace) {
+    const PedalTracePoint p = pedal_trace_at(params_.pedal_trace, obs.time_s);
+    out_ = DriverOutput{};
+    out_.foot = foot_on_gas(pedal_, params_.tracking_foot, p.pedal_position);
+    out_.brake = p.brake;
+    return out_;
+  }
+  double slope_mps2 = 0.0;
+  const SpeedSchedulePoint ref = speed_schedule_at(params_.speed_schedule, obs.time_s, &slope_mps2);
+  const double wanted = std::clamp((ref.speed_mps - obs.ego_speed_mps) / params_.speed_time_constant_s + slope_mps2,
+                                   -vehicle_.powertrain.max_brake_decel_mps2, params_.max_accel_mps2);
+  placement_.advance(dt_s_);
+  placement_.decide(wanted, engine_braking_decel_mps2(vehicle_, std::max(0.0, obs.ego_speed_mps)));
+  out_ = pedal_commands(vehicle_, pedal_, params_.tracking_foot, placement_.where(), wanted, obs.ego_speed_mps);
+  return out_;
+}
+
+}  // namespace satsim::car

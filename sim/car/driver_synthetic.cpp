@@ -1,0 +1,82 @@
+#include "sim/car/driver_synthetic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace satsim::car {
+
+SyntheticDriver::SyntheticDriver(const SyntheticDriverParams& params, const VehicleParams& vehicle,
+                                 const PedalParams& pedal, double dt_s)
+    : params_(params), vehicle_(vehicle), pedal_(pedal), dt_s_(dt_s),
+      delay_line_(static_cast<std::size_t>(std::lround(params.reaction_delay_s / dt_s)) + 1),
+      placement_(params.foot_transfer_s, params.brake_margin_mps2) {
+  check_synthetic_driver_params(params);
+}
+
+SyntheticDriver::Percept SyntheticDriver::perceive(const DriverObservation& obs, Rng& rng) {
+  if (params_.gap_noise_rel_sd > 0.0 || params_.closing_speed_noise_sd_mps > 0.0) {
+    const double rho = std::exp(-dt_s_ / params_.noise_correlation_s);
+    const double innovation = std::sqrt(1.0 - rho * rho);
+    gap_error_ = rho * gap_error_ + innovation * params_.gap_noise_rel_sd * rng.normal();
+    closing_error_mps_ = rho * closing_error_mps_ + innovation * params_.closing_speed_noise_sd_mps * rng.normal();
+  }
+  Percept p;
+  p.gap_m = obs.gap_m * (1.0 + gap_error_);
+  p.ego_speed_mps = obs.ego_speed_mps;
+  p.lead_speed_mps = obs.lead_speed_mps - closing_error_mps_;
+  return p;
+}
+
+const DriverOutput& SyntheticDriver::step(const DriverObservation& obs, bool eyes_on, Rng& rng) {
+  const Percept seen = perceive(obs, rng);
+  if (eyes_on || !primed_) last_seen_ = seen;
+  // The line holds the last delay_line_.size() percepts; head_ is the oldest, i.e. the
+  // one seen reaction_delay_s ago, which the driver acts on now.
+  if (!primed_) {
+    std::fill(delay_line_.begin(), delay_line_.end(), last_seen_);
+    primed_ = true;
+  }
+  delay_line_[head_] = last_seen_;
+  head_ = (head_ + 1) % delay_line_.size();
+  const Percept& delayed = delay_line_[head_];
+
+  placement_.advance(dt_s_);
+  if (!eyes_on) {
+    // The foot holds its gas-pedal command. Off the gas, a started transfer completes and
+    // the brake follows the last decision (held wanted deceleration).
+    if (placement_.where() != FootPlacement::Where::Gas) {
+      out_ = pedal_commands(vehicle_, pedal_, params_.foot.active(), placement_.where(),
+                            out_.wanted_accel_mps2, obs.ego_speed_mps);
+    }
+    return out_;
+  }
+
+  double gap_m = delayed.gap_m;
+  if (params_.anticipate) {
+    const double delay_s = static_cast<double>(delay_line_.size() - 1) * dt_s_;
+    const double ego_mean_mps = 0.5 * (delayed.ego_speed_mps + obs.ego_speed_mps);
+    gap_m += delay_s * (delayed.lead_speed_mps - ego_mean_mps);
+  }
+  const double wanted = idm_accel_mps2(params_.idm, obs.ego_speed_mps, gap_m, delayed.lead_speed_mps);
+  placement_.decide(wanted, engine_braking_decel_mps2(vehicle_, std::max(0.0, obs.ego_speed_mps)));
+  out_ = pedal_commands(vehicle_, pedal_, params_.foot.active(), placement_.where(), wanted,
+                        obs.ego_speed_mps);
+  return out_;
+}
+
+void check_synthetic_driver_params(const SyntheticDriverParams& p) {
+  check_idm_params(p.idm);
+  auto require = [](bool ok, const char* field) {
+    if (!ok) throw std::invalid_argument(std::string("driver.") + field + " is out of range");
+  };
+  require(p.reaction_delay_s >= 0.0 && p.reaction_delay_s <= 5.0, "reaction_delay_s");
+  require(p.gap_noise_rel_sd >= 0.0 && p.gap_noise_rel_sd < 0.5, "gap_noise_rel_sd");
+  require(p.closing_speed_noise_sd_mps >= 0.0, "closing_speed_noise_sd_mps");
+  require(p.noise_correlation_s > 0.0, "noise_correlation_s");
+  require(p.foot_transfer_s >= 0.0, "foot_transfer_s");
+  require(p.brake_margin_mps2 >= 0.0, "brake_margin_mps2");
+}
+
+}  // namespace satsim::car
