@@ -1,0 +1,45 @@
+#pragma once
+// The G/L learning step shared by SatisficingLearner and NormalizedSoftmaxLearner
+// (Sections 3.4, 3.6, 3.7):
+//   v' = future_action(mu_A(s'), mu_R(s'), q)                        (6), skipped if s' terminal
+//   G(a, s) <- (1 - alpha) G(a, s) + alpha (max(0, r)  + gamma G(v', s'))   (2)
+//   L(a, s) <- (1 - alpha) L(a, s) + alpha (max(0, -r) + gamma L(v', s'))   (3)
+//   L(a', s) += eta_a' for every action a' of s, eta_a' = tremble * U[0, 1) independently
+// with the future terms 0 when s' is terminal. Draws num_actions uniforms from rng when
+// tremble > 0 and none when it is 0. Results below kFlushToZeroBelow are stored as 0.
+
+#include <algorithm>
+
+#include "core/rng.h"
+#include "learner/satisficing_sets.h"
+#include "learner/tables.h"
+#include "learner/types.h"
+
+namespace satsim::learner {
+
+struct GainLossStep {
+  double alpha = 0.0;    // alpha_t
+  double gamma = 0.0;
+  double tremble = 0.0;  // H_t
+  double caution_q = 1.0;
+};
+
+inline void update_gain_loss(Tables& tables, const GainLossStep& step, StateId s, ActionId a, double reward,
+                             StateId next, bool next_is_terminal, Rng& rng) {
+  double future_g = 0.0, future_l = 0.0;
+  if (!next_is_terminal) {
+    const std::size_t n = tables.num_actions();
+    const ActionValues muA = normalise(tables.g_row(next)), muR = normalise(tables.l_row(next));
+    const ActionId v = future_action({muA.data(), n}, {muR.data(), n}, step.caution_q);
+    future_g = tables.g(next, v);
+    future_l = tables.l(next, v);
+  }
+  double& g = tables.g(s, a);
+  double& l = tables.l(s, a);
+  g = flush_tiny((1.0 - step.alpha) * g + step.alpha * (std::max(0.0, reward) + step.gamma * future_g));
+  l = flush_tiny((1.0 - step.alpha) * l + step.alpha * (std::max(0.0, -reward) + step.gamma * future_l));
+  if (step.tremble > 0.0)
+    for (double& l_value : tables.l_row(s)) l_value += step.tremble * rng.uniform01();
+}
+
+}  // namespace satsim::learner

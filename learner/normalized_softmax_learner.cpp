@@ -1,0 +1,63 @@
+#include "learner/normalized_softmax_learner.h"
+
+#include "learner/boltzmann.h"
+#include "learner/gain_loss_update.h"
+
+namespace satsim::learner {
+namespace {
+
+constexpr double kExplorationSetThreshold = 0.01;
+
+}  // namespace
+
+NormalizedSoftmaxLearner::NormalizedSoftmaxLearner(std::uint32_t num_states, std::uint32_t num_actions,
+                                                   const LearnerParams& params)
+    : params_(validated(params)),
+      tables_(num_states, num_actions, TableKind::GainLoss, params_.initial_value),
+      alpha_(params_.alpha.at(0)),
+      tremble_(tremble_scale(params_, 0)) {}
+
+void NormalizedSoftmaxLearner::begin_epoch(std::uint64_t epoch) {
+  alpha_ = params_.alpha.at(epoch);
+  tremble_ = tremble_scale(params_, epoch);
+}
+
+ActionValues NormalizedSoftmaxLearner::margins(StateId s) const {
+  const ActionValues muA = normalise(tables_.g_row(s)), muR = normalise(tables_.l_row(s));
+  ActionValues m{};
+  for (ActionId a = 0; a < num_actions(); ++a) m[a] = muA[a] - muR[a];
+  return m;
+}
+
+ActionId NormalizedSoftmaxLearner::explore(StateId s, Rng& rng) {
+  const ActionValues m = margins(s);
+  return sample_boltzmann({m.data(), num_actions()}, params_.temperature, rng);
+}
+
+void NormalizedSoftmaxLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
+                                      Rng& rng) {
+  update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a, reward, next,
+                   next_is_terminal, rng);
+}
+
+ActionId NormalizedSoftmaxLearner::test_action(StateId s, Rng& rng) const {
+  const ActionValues m = margins(s);
+  double best = m[0];
+  for (ActionId a = 1; a < num_actions(); ++a) best = m[a] > best ? m[a] : best;
+  ActionMask ties = 0;
+  for (ActionId a = 0; a < num_actions(); ++a)
+    if (m[a] == best) ties |= ActionMask{1} << a;
+  const std::uint32_t k = set_size(ties);
+  return nth_member(ties, k > 1 ? rng.below(k) : 0u);
+}
+
+ActionValues NormalizedSoftmaxLearner::behaviour_probabilities(StateId s) const {
+  const ActionValues m = margins(s);
+  return boltzmann_probabilities({m.data(), num_actions()}, params_.temperature);
+}
+
+std::uint32_t NormalizedSoftmaxLearner::exploration_set_size(StateId s) const {
+  return count_at_least(behaviour_probabilities(s), num_actions(), kExplorationSetThreshold);
+}
+
+}  // namespace satsim::learner

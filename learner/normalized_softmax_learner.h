@@ -1,0 +1,61 @@
+#pragma once
+// The Section 4.4 ablation ("Is it satisficing or normalizing?"): G and L are learned
+// exactly as in satisficing Q-learning (updates (2)-(3) with v' from (6), tremble included;
+// learner/gain_loss_update.h) and normalised to mu_A and mu_R, but exploration is Boltzmann
+// on the margin mu_A - mu_R instead of uniform over the strongly satisficing set.
+//
+// Temperature: the fixed params.temperature (default 0.1). mu_A - mu_R is scale-free (it
+// lies in [-1, 1] in every state and every world), so one fixed temperature means the same
+// in every state; with 0.1 a margin lead of 0.1 makes an action e times likelier.
+// Test trials are greedy on mu_A - mu_R, ties broken uniformly at random.
+
+#include <cstdint>
+
+#include "core/rng.h"
+#include "learner/learner_params.h"
+#include "learner/satisficing_sets.h"
+#include "learner/tables.h"
+#include "learner/types.h"
+
+namespace satsim::learner {
+
+class NormalizedSoftmaxLearner {
+ public:
+  // Allocates G = L = params.initial_value once. Throws std::invalid_argument for invalid
+  // params or sizes.
+  NormalizedSoftmaxLearner(std::uint32_t num_states, std::uint32_t num_actions, const LearnerParams& params);
+
+  void begin_epoch(std::uint64_t epoch);  // alpha_t and H_t, as SatisficingLearner
+
+  // Boltzmann at params.temperature on mu_A - mu_R (one rng draw).
+  ActionId explore(StateId s, Rng& rng);
+
+  // As SatisficingLearner::update.
+  void update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal, Rng& rng);
+
+  // Greedy on mu_A - mu_R, ties uniform (one rng draw only when there is a tie).
+  ActionId test_action(StateId s, Rng& rng) const;
+
+  // Number of actions whose behaviour probability is >= 0.01.
+  std::uint32_t exploration_set_size(StateId s) const;
+  ActionValues behaviour_probabilities(StateId s) const;
+
+  // mu_A(a) - mu_R(a) for the actions of s.
+  ActionValues margins(StateId s) const;
+
+  const Tables& tables() const { return tables_; }
+  Tables& tables() { return tables_; }
+  const LearnerParams& params() const { return params_; }
+  std::uint32_t num_states() const { return tables_.num_states(); }
+  std::uint32_t num_actions() const { return tables_.num_actions(); }
+  double alpha() const { return alpha_; }
+  double tremble() const { return tremble_; }
+
+ private:
+  LearnerParams params_;
+  Tables tables_;
+  double alpha_;
+  double tremble_;
+};
+
+}  // namespace satsim::learner

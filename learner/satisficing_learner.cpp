@@ -1,0 +1,55 @@
+#include "learner/satisficing_learner.h"
+
+#include "learner/gain_loss_update.h"
+
+namespace satsim::learner {
+namespace {
+
+// Uniform draw from a non-empty set.
+ActionId pick(ActionMask set, Rng& rng) { return nth_member(set, rng.below(set_size(set))); }
+
+}  // namespace
+
+SatisficingLearner::SatisficingLearner(std::uint32_t num_states, std::uint32_t num_actions,
+                                       const LearnerParams& params)
+    : params_(validated(params)),
+      tables_(num_states, num_actions, TableKind::GainLoss, params_.initial_value),
+      alpha_(params.alpha.at(0)),
+      tremble_(tremble_scale(params, 0)) {}
+
+void SatisficingLearner::begin_epoch(std::uint64_t epoch) {
+  alpha_ = params_.alpha.at(epoch);
+  tremble_ = tremble_scale(params_, epoch);
+}
+
+ActionMask SatisficingLearner::satisficing(StateId s) const {
+  const ActionValues muA = mu_A(s), muR = mu_R(s);
+  const std::size_t n = num_actions();
+  return satisficing_set({muA.data(), n}, {muR.data(), n}, params_.caution_q);
+}
+
+ActionMask SatisficingLearner::strongly_satisficing(StateId s) const {
+  const ActionValues muA = mu_A(s), muR = mu_R(s);
+  const std::size_t n = num_actions();
+  return strongly_satisficing_set({muA.data(), n}, {muR.data(), n}, params_.caution_q);
+}
+
+ActionId SatisficingLearner::explore(StateId s, Rng& rng) { return pick(strongly_satisficing(s), rng); }
+
+ActionId SatisficingLearner::test_action(StateId s, Rng& rng) const { return pick(strongly_satisficing(s), rng); }
+
+ActionValues SatisficingLearner::behaviour_probabilities(StateId s) const {
+  const ActionMask ss = strongly_satisficing(s);
+  const double share = 1.0 / static_cast<double>(set_size(ss));
+  ActionValues p{};
+  for (ActionId a = 0; a < num_actions(); ++a) p[a] = contains(ss, a) ? share : 0.0;
+  return p;
+}
+
+void SatisficingLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
+                                Rng& rng) {
+  update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a, reward, next,
+                   next_is_terminal, rng);
+}
+
+}  // namespace satsim::learner

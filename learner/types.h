@@ -1,0 +1,48 @@
+#pragma once
+// Vocabulary shared by every learner: state and action ids, action sets as bitmasks,
+// and the flush-to-zero rule that keeps tables out of subnormal numbers.
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace satsim::learner {
+
+using StateId = std::uint32_t;
+using ActionId = std::uint32_t;
+
+// Action sets are bitmasks: bit a is set when action a is a member.
+using ActionMask = std::uint32_t;
+inline constexpr std::uint32_t kMaxActions = 8;
+
+// Per-action values of one state (mu_A, mu_R, probabilities); entries at and beyond
+// the state's action count are zero.
+using ActionValues = std::array<double, kMaxActions>;
+
+// The mask with actions 0 .. n-1, n <= kMaxActions.
+constexpr ActionMask all_actions(std::uint32_t n) { return (ActionMask{1} << n) - 1u; }
+
+constexpr bool contains(ActionMask mask, ActionId a) { return ((mask >> a) & 1u) != 0u; }
+
+constexpr std::uint32_t set_size(ActionMask mask) {
+  return static_cast<std::uint32_t>(std::popcount(mask));
+}
+
+// The k-th member (0-based, in increasing action order) of a mask with more than k members.
+constexpr ActionId nth_member(ActionMask mask, std::uint32_t k) {
+  for (; k > 0; --k) mask &= mask - 1u;  // drop the lowest member k times
+  return static_cast<ActionId>(std::countr_zero(mask));
+}
+
+// Values below this magnitude are stored as exactly 0. Without it, L decays
+// geometrically toward 0 in states that never see a penalty, and a tremble scale
+// decayed as H * 0.999^t reaches subnormals, where every operation is many times
+// slower (see PLATFORM.md). 1e-250 is far above DBL_MIN (2.2e-308), so a flushed-in
+// value times alpha, gamma or a probability is still a normal number, and far below
+// any value with meaning for rewards of magnitude ~1.
+inline constexpr double kFlushToZeroBelow = 1e-250;
+
+constexpr double flush_tiny(double v) { return (v < kFlushToZeroBelow && v > -kFlushToZeroBelow) ? 0.0 : v; }
+
+}  // namespace satsim::learner
