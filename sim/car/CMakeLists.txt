@@ -5,6 +5,17 @@ add_library(satsim_car STATIC
   road_world.cpp
   lead_profile.cpp
   lead_controller.cpp
+  pedal.cpp
+  idm.cpp
+  sensors.cpp
+  distraction.cpp
+  comfort.cpp
+  step_log.cpp
+  driver.cpp
+  driver_synthetic.cpp
+  driver_scripted.cpp
+  population.cpp
+  car_following_sim.cpp
 )
 target_link_libraries(satsim_car PUBLIC satsim_core PRIVATE ${BULLET_LIBRARIES} satsim_warnings)
 target_include_directories(satsim_car SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
