@@ -44,32 +44,47 @@ ActionId pick_weighted(const ActionValues& weights, std::size_t n, double target
   return static_cast<ActionId>(last);  // rounding left target at the very top
 }
 
-double solve_beta(std::span<const double> values, const GreedySplit& g, double p) {
-  const std::size_t n = values.size();
-  if (p >= 1.0) return std::numeric_limits<double>::infinity();
-  if (g.m == n || p * static_cast<double>(n) <= static_cast<double>(g.m)) return 0.0;
-  const double log_target = std::log(static_cast<double>(g.m) * (1.0 - p) / p);
-  double d_min = std::numeric_limits<double>::infinity();
-  for (std::size_t a = 0; a < n; ++a)
-    if (!contains(g.greedy, static_cast<ActionId>(a))) d_min = std::min(d_min, g.v_max - values[a]);
+// The solved inverse temperature and, for the non-greedy actions, weights proportional
+// to exp(-beta d_j) at that beta (0 for greedy actions), so sampling needs no more exp().
+struct BetaSolution {
   double beta = 0.0;
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    // f(beta) = log sum exp(-beta d_j) - log_target, shifted by d_min for stability.
+  ActionValues weights{};
+};
+
+BetaSolution solve_beta(std::span<const double> values, const GreedySplit& g, double p) {
+  BetaSolution out;
+  const std::size_t n = values.size();
+  if (p >= 1.0) {
+    out.beta = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  if (g.m == n || p * static_cast<double>(n) <= static_cast<double>(g.m)) return out;  // uniform
+  const double log_target = std::log(static_cast<double>(g.m) * (1.0 - p) / p);
+  double d_min = std::numeric_limits<double>::infinity(), d_max = 0.0;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (contains(g.greedy, static_cast<ActionId>(a))) continue;
+    d_min = std::min(d_min, g.v_max - values[a]);
+    d_max = std::max(d_max, g.v_max - values[a]);
+  }
+  // Start at the larger of two lower bounds of the root (the sum is at least its largest
+  // term, and at least k times its smallest), so Newton starts left of it and stays there.
+  const double k = static_cast<double>(n - g.m);
+  double beta = std::max({0.0, -log_target / d_min, (std::log(k) - log_target) / d_max});
+  for (int iteration = 0; iteration < 64; ++iteration) {
+    // f(beta) = log sum_j exp(-beta d_j) - log_target, with the sum shifted by d_min.
     double sum = 0.0, weighted_d = 0.0;
     for (std::size_t a = 0; a < n; ++a) {
       if (contains(g.greedy, static_cast<ActionId>(a))) continue;
       const double d = g.v_max - values[a];
-      const double w = std::exp(-beta * (d - d_min));
-      sum += w;
-      weighted_d += w * d;
+      sum += out.weights[a] = std::exp(-beta * (d - d_min));
+      weighted_d += out.weights[a] * d;
     }
     const double f = -beta * d_min + std::log(sum) - log_target;
-    const double slope = -weighted_d / sum;  // f'(beta) = -(weighted mean of d) < 0
-    const double step = -f / slope;
-    beta += step;
-    if (!(step > 1e-15 * beta)) break;  // converged (also stops on a non-positive step)
+    if (std::abs(f) <= 1e-14) break;
+    beta += f * sum / weighted_d;  // Newton: f'(beta) = -weighted mean of d
   }
-  return beta;
+  out.beta = beta;
+  return out;
 }
 
 }  // namespace
@@ -84,13 +99,13 @@ ActionValues boltzmann_probabilities(std::span<const double> values, double temp
 }
 
 double greedy_inverse_temperature(std::span<const double> values, double greedy_probability) {
-  return solve_beta(values, split_greedy(values), greedy_probability);
+  return solve_beta(values, split_greedy(values), greedy_probability).beta;
 }
 
 ActionValues greedy_softmax_probabilities(std::span<const double> values, double greedy_probability) {
   const GreedySplit g = split_greedy(values);
   const std::size_t n = values.size();
-  const double beta = solve_beta(values, g, greedy_probability);
+  const double beta = solve_beta(values, g, greedy_probability).beta;
   ActionValues p{};
   if (beta == 0.0) {
     for (std::size_t a = 0; a < n; ++a) p[a] = 1.0 / static_cast<double>(n);
@@ -123,12 +138,10 @@ ActionId sample_greedy_softmax(std::span<const double> values, double greedy_pro
   if (g.m == n || p * static_cast<double>(n) <= static_cast<double>(g.m))
     return pick_uniform(all_actions(static_cast<std::uint32_t>(n)), u);
   if (u < p || p >= 1.0) return pick_uniform(g.greedy, u / p);
-  const double beta = solve_beta(values, g, p);
-  ActionValues w{};
+  const BetaSolution solution = solve_beta(values, g, p);
   double sum = 0.0;
-  for (std::size_t a = 0; a < n; ++a)
-    if (!contains(g.greedy, static_cast<ActionId>(a))) sum += w[a] = std::exp(-beta * (g.v_max - values[a]));
-  return pick_weighted(w, n, (u - p) / (1.0 - p) * sum);
+  for (std::size_t a = 0; a < n; ++a) sum += solution.weights[a];
+  return pick_weighted(solution.weights, n, (u - p) / (1.0 - p) * sum);
 }
 
 std::uint32_t count_at_least(const ActionValues& probabilities, std::uint32_t num_actions, double threshold) {

@@ -7,6 +7,8 @@
 //   L(a', s) += eta_a' for every action a' of s, eta_a' = tremble * U[0, 1) independently
 // with the future terms 0 when s' is terminal. Draws num_actions uniforms from rng when
 // tremble > 0 and none when it is 0. Results below kFlushToZeroBelow are stored as 0.
+// Returns the strongly satisficing set of s' as it was before the update (0 when s' is
+// terminal), which the satisficing learner reuses for its next explore at s'.
 
 #include <algorithm>
 
@@ -24,13 +26,15 @@ struct GainLossStep {
   double caution_q = 1.0;
 };
 
-inline void update_gain_loss(Tables& tables, const GainLossStep& step, StateId s, ActionId a, double reward,
+inline ActionMask update_gain_loss(Tables& tables, const GainLossStep& step, StateId s, ActionId a, double reward,
                              StateId next, bool next_is_terminal, Rng& rng) {
   double future_g = 0.0, future_l = 0.0;
+  ActionMask next_set = 0;
   if (!next_is_terminal) {
     const std::size_t n = tables.num_actions();
     const ActionValues muA = normalise(tables.g_row(next)), muR = normalise(tables.l_row(next));
-    const ActionId v = future_action({muA.data(), n}, {muR.data(), n}, step.caution_q);
+    next_set = strongly_satisficing_set({muA.data(), n}, {muR.data(), n}, step.caution_q);
+    const ActionId v = best_margin_member({muA.data(), n}, {muR.data(), n}, next_set);
     future_g = tables.g(next, v);
     future_l = tables.l(next, v);
   }
@@ -40,6 +44,7 @@ inline void update_gain_loss(Tables& tables, const GainLossStep& step, StateId s
   l = flush_tiny((1.0 - step.alpha) * l + step.alpha * (std::max(0.0, -reward) + step.gamma * future_l));
   if (step.tremble > 0.0)
     for (double& l_value : tables.l_row(s)) l_value += step.tremble * rng.uniform01();
+  return next_set;
 }
 
 }  // namespace satsim::learner

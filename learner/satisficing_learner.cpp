@@ -34,7 +34,9 @@ ActionMask SatisficingLearner::strongly_satisficing(StateId s) const {
   return strongly_satisficing_set({muA.data(), n}, {muR.data(), n}, params_.caution_q);
 }
 
-ActionId SatisficingLearner::explore(StateId s, Rng& rng) { return pick(strongly_satisficing(s), rng); }
+ActionId SatisficingLearner::explore(StateId s, Rng& rng) {
+  return pick(s == cached_state_ ? cached_set_ : strongly_satisficing(s), rng);
+}
 
 ActionId SatisficingLearner::test_action(StateId s, Rng& rng) const { return pick(strongly_satisficing(s), rng); }
 
@@ -48,8 +50,11 @@ ActionValues SatisficingLearner::behaviour_probabilities(StateId s) const {
 
 void SatisficingLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
                                 Rng& rng) {
-  update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a, reward, next,
-                   next_is_terminal, rng);
+  const ActionMask next_set = update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a,
+                                               reward, next, next_is_terminal, rng);
+  const bool next_row_unchanged = !next_is_terminal && next != s;
+  cached_state_ = next_row_unchanged ? next : kNoState;
+  cached_set_ = next_set;
 }
 
 }  // namespace satsim::learner

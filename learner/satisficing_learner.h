@@ -48,7 +48,10 @@ class SatisficingLearner {
   ActionMask satisficing(StateId s) const;
 
   const Tables& tables() const { return tables_; }
-  Tables& tables() { return tables_; }
+  Tables& tables() {  // the caller may change any row: forget the cached set
+    cached_state_ = kNoState;
+    return tables_;
+  }
   const LearnerParams& params() const { return params_; }
   std::uint32_t num_states() const { return tables_.num_states(); }
   std::uint32_t num_actions() const { return tables_.num_actions(); }
@@ -60,6 +63,12 @@ class SatisficingLearner {
   Tables tables_;
   double alpha_;
   double tremble_;
+  // update() computes the strongly satisficing set of `next` for v'; the explore() that
+  // follows at that state reuses it while the state's row is unchanged (next != s).
+  // Pure memoisation: results are identical without it.
+  static constexpr StateId kNoState = ~StateId{0};
+  StateId cached_state_ = kNoState;
+  ActionMask cached_set_ = 0;
 };
 
 }  // namespace satsim::learner

@@ -86,13 +86,12 @@ inline ActionMask strongly_satisficing_set(std::span<const double> muA, std::spa
   return non_dominated(muA, muR, satisficing_set(muA, muR, q));
 }
 
-// (6): argmax of mu_A - mu_R over the strongly satisficing set, ties to the lowest index.
-inline ActionId future_action(std::span<const double> muA, std::span<const double> muR, double q) {
-  const ActionMask ss = strongly_satisficing_set(muA, muR, q);
-  ActionId best = static_cast<ActionId>(std::countr_zero(ss));
+// The member of `set` (non-empty) with the largest mu_A - mu_R, ties to the lowest index.
+inline ActionId best_margin_member(std::span<const double> muA, std::span<const double> muR, ActionMask set) {
+  ActionId best = static_cast<ActionId>(std::countr_zero(set));
   double best_margin = muA[best] - muR[best];
   for (std::size_t a = best + 1u; a < muA.size(); ++a) {
-    if (!contains(ss, static_cast<ActionId>(a))) continue;
+    if (!contains(set, static_cast<ActionId>(a))) continue;
     const double margin = muA[a] - muR[a];
     if (margin > best_margin) {
       best = static_cast<ActionId>(a);
@@ -100,6 +99,11 @@ inline ActionId future_action(std::span<const double> muA, std::span<const doubl
     }
   }
   return best;
+}
+
+// (6): argmax of mu_A - mu_R over the strongly satisficing set, ties to the lowest index.
+inline ActionId future_action(std::span<const double> muA, std::span<const double> muR, double q) {
+  return best_margin_member(muA, muR, strongly_satisficing_set(muA, muR, q));
 }
 
 // Section 5.2: `preferred` (e.g. "no force") if it is strongly satisficing, otherwise the
