@@ -1,0 +1,217 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/input_error.h"
+#include "sim/car/driver.h"
+#include "sim/car/driver_scripted.h"
+#include "sim/car/driver_synthetic.h"
+
+namespace satsim::car {
+namespace {
+
+constexpr double kDt = 1.0 / 120.0;
+
+TEST(DriverPowertrain, ThrottleInversionGivesTheWantedAcceleration) {
+  const VehicleParams v;
+  for (double speed : {2.0, 10.0, 20.0, 30.0}) {
+    for (double accel : {0.0, 0.3, 0.8}) {
+      const double u = throttle_for_accel(v, accel, speed);
+      ASSERT_GT(u, 0.0);
+      ASSERT_LT(u, 1.0);
+      const double net_N = engine_force_N(v.powertrain, u, speed) - resistance_force_N(v, speed);
+      EXPECT_NEAR(net_N / v.mass_kg, accel, 1e-9) << speed << " " << accel;
+    }
+  }
+  EXPECT_EQ(throttle_for_accel(v, 50.0, 20.0), 1.0);   // beyond full throttle
+  EXPECT_EQ(throttle_for_accel(v, -2.0, 20.0), 0.0);   // more than coasting gives
+}
+
+TEST(DriverPowertrain, BrakeForDecelerationBeyondCoasting) {
+  const VehicleParams v;
+  const double coast = engine_braking_decel_mps2(v, 20.0);
+  EXPECT_NEAR(brake_for_accel(v, -3.0, 20.0), (3.0 - coast) / 8.0, 1e-12);
+  EXPECT_EQ(brake_for_accel(v, -0.5 * coast, 20.0), 0.0);
+  EXPECT_EQ(brake_for_accel(v, -100.0, 20.0), 1.0);
+}
+
+TEST(FootPlacement, TransferTakesTheTransferTime) {
+  FootPlacement f(0.45, 0.15);
+  f.decide(-0.1, 0.3);  // inside coasting: stays on the gas
+  EXPECT_EQ(f.where(), FootPlacement::Where::Gas);
+  f.decide(-2.0, 0.3);
+  EXPECT_EQ(f.where(), FootPlacement::Where::ToBrake);
+  int steps = 0;
+  while (f.where() == FootPlacement::Where::ToBrake) {
+    f.advance(kDt);
+    ++steps;
+  }
+  EXPECT_EQ(steps, 54);  // 0.45 s * 120 /s
+  EXPECT_EQ(f.where(), FootPlacement::Where::Brake);
+  f.decide(-0.3, 0.3);  // within the margin: stays on the brake
+  EXPECT_EQ(f.where(), FootPlacement::Where::Brake);
+  f.decide(0.5, 0.3);
+  EXPECT_EQ(f.where(), FootPlacement::Where::ToGas);
+}
+
+SyntheticDriverParams quiet_driver(double delay_s) {
+  SyntheticDriverParams p;
+  p.reaction_delay_s = delay_s;
+  p.gap_noise_rel_sd = 0.0;
+  p.closing_speed_noise_sd_mps = 0.0;
+  p.anticipate = false;
+  return p;
+}
+
+// Steps of a driver behind a lead whose speed drops from 20 to 18 m/s at t = 5 s (the
+// observation only; the ego is held at 20 m/s). Returns the first step whose wanted
+// acceleration differs from the steady one.
+int response_onset_step(double delay_s) {
+  const SyntheticDriverParams p = quiet_driver(delay_s);
+  SyntheticDriver d(p, VehicleParams{}, PedalParams{}, kDt);
+  Rng rng(1);
+  DriverObservation obs;
+  obs.ego_speed_mps = 20.0;
+  obs.lead_speed_mps = 20.0;
+  obs.gap_m = idm_equilibrium_gap_m(p.idm, 20.0);
+  const double steady = d.step(obs, true, rng).wanted_accel_mps2;
+  EXPECT_NEAR(steady, 0.0, 1e-12);
+  for (int i = 1; i < 2000; ++i) {
+    obs.time_s = i * kDt;
+    if (i >= 600) obs.lead_speed_mps = 18.0;
+    if (d.step(obs, true, rng).wanted_accel_mps2 != steady) return i;
+  }
+  return -1;
+}
+
+TEST(SyntheticDriver, ResponseOnsetEqualsTheReactionDelay) {
+  EXPECT_EQ(response_onset_step(0.0), 600);
+  EXPECT_EQ(response_onset_step(1.0), 720);          // 1.0 s = 120 steps later
+  EXPECT_EQ(response_onset_step(0.5), 660);
+}
+
+TEST(SyntheticDriver, HoldsTheCruiseThrottleAtEquilibrium) {
+  const SyntheticDriverParams p = quiet_driver(1.0);
+  const VehicleParams v;
+  SyntheticDriver d(p, v, PedalParams{}, kDt);
+  Rng rng(1);
+  DriverObservation obs{0.0, 20.0, 20.0, idm_equilibrium_gap_m(p.idm, 20.0), 0.0};
+  const DriverOutput& out = d.step(obs, true, rng);
+  EXPECT_TRUE(out.foot_on_gas);
+  EXPECT_NEAR(out.foot.target_position, throttle_for_accel(v, 0.0, 20.0), 1e-12);
+  EXPECT_NEAR(out.foot.feedforward_N, pedal_spring_force_N(PedalParams{}, out.foot.target_position), 1e-12);
+  EXPECT_EQ(out.foot.stiffness_Npm, 1200.0);  // relax mode by default
+  EXPECT_EQ(out.brake, 0.0);
+}
+
+TEST(SyntheticDriver, SwitchesToTheBrakeAfterTheFootTransfer) {
+  SyntheticDriver d(quiet_driver(0.0), VehicleParams{}, PedalParams{}, kDt);
+  Rng rng(1);
+  // Closing on a stopped car 20 m ahead at 20 m/s: IDM wants far more than coasting gives.
+  DriverObservation obs{0.0, 20.0, 0.0, 20.0, 0.3};
+  int off_both = 0;
+  int step = 0;
+  for (; step < 200; ++step) {
+    const DriverOutput& out = d.step(obs, true, rng);
+    if (out.brake > 0.0) break;
+    EXPECT_FALSE(out.foot_on_gas);
+    EXPECT_EQ(out.foot.stiffness_Npm, 0.0);  // foot lifted off the gas
+    EXPECT_EQ(out.foot.feedforward_N, 0.0);
+    ++off_both;
+  }
+  EXPECT_EQ(off_both, 54);  // 0.45 s with neither pedal pressed
+  EXPECT_EQ(d.output().brake, 1.0);  // an emergency: full brake
+}
+
+TEST(SyntheticDriver, EyesOffHoldsTheFootCommand) {
+  SyntheticDriver d(quiet_driver(0.0), VehicleParams{}, PedalParams{}, kDt);
+  Rng rng(1);
+  DriverObservation obs{0.0, 20.0, 20.0, 40.0, 0.3};
+  const FootCommand before = d.step(obs, true, rng).foot;
+  obs.gap_m = 25.0;  // the lead is suddenly closer, but the driver looks away
+  obs.lead_speed_mps = 15.0;
+  for (int i = 0; i < 100; ++i) {
+    const DriverOutput& out = d.step(obs, false, rng);
+    EXPECT_EQ(out.foot.target_position, before.target_position);
+  }
+  EXPECT_LT(d.step(obs, true, rng).wanted_accel_mps2, -1.0);  // eyes back: reacts
+}
+
+TEST(SyntheticDriver, NoiseIsSeeded) {
+  SyntheticDriverParams p = quiet_driver(0.3);
+  p.gap_noise_rel_sd = 0.05;
+  p.closing_speed_noise_sd_mps = 0.3;
+  auto run = [&](std::uint64_t seed) {
+    SyntheticDriver d(p, VehicleParams{}, PedalParams{}, kDt);
+    Rng rng(seed);
+    DriverObservation obs{0.0, 20.0, 20.0, 34.31, 0.3};
+    double sum = 0.0;
+    for (int i = 0; i < 600; ++i) sum += d.step(obs, true, rng).wanted_accel_mps2;
+    return sum;
+  };
+  EXPECT_EQ(run(5), run(5));
+  EXPECT_NE(run(5), run(6));
+  EXPECT_NE(run(5), 0.0);
+}
+
+TEST(ScriptedDriver, ParsesAPedalTrace) {
+  const auto trace = parse_pedal_trace_csv("# recorded\ntime_s,pedal_position,brake\n0,0.2\n1.0, 0.4 ,0\n\n2,0,0.5\n",
+                                           "t.csv");
+  ASSERT_EQ(trace.size(), 3u);
+  EXPECT_EQ(trace[1].pedal_position, 0.4);
+  EXPECT_EQ(trace[2].brake, 0.5);
+  const PedalTracePoint mid = pedal_trace_at(trace, 1.5);
+  EXPECT_DOUBLE_EQ(mid.pedal_position, 0.2);
+  EXPECT_DOUBLE_EQ(mid.brake, 0.25);
+  EXPECT_DOUBLE_EQ(pedal_trace_at(trace, -1.0).pedal_position, 0.2);
+  EXPECT_DOUBLE_EQ(pedal_trace_at(trace, 9.0).brake, 0.5);
+}
+
+std::string trace_error(const std::string& text) {
+  try {
+    parse_pedal_trace_csv(text, "trace.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScriptedDriver, BadTraceReportsFileAndLine) {
+  EXPECT_EQ(trace_error("0,0.1\n1,1.5\n"), "trace.csv:2:3: pedal_position: must be in [0, 1], got 1.5");
+  EXPECT_EQ(trace_error("0,0.1\n0,0.2\n").rfind("trace.csv:2:1: time_s: times must increase", 0), 0u);
+  EXPECT_EQ(trace_error("0,0.1\n1,abc\n").rfind("trace.csv:2:3: pedal_position: not a number", 0), 0u);
+  EXPECT_EQ(trace_error("time_s,pedal_position\n0\n").rfind("trace.csv:2:", 0), 0u);
+  EXPECT_EQ(trace_error("0,0.1,0,4\n").rfind("trace.csv:1:", 0), 0u);
+  EXPECT_NE(trace_error("# nothing\n").find("no samples"), std::string::npos);
+}
+
+TEST(ScriptedDriver, PlaysBackTheTraceWithAStiffFoot) {
+  ScriptedDriverParams p;
+  p.pedal_trace = {{0.0, 0.0, 0.0}, {2.0, 0.5, 0.0}, {3.0, 0.0, 0.4}};
+  ScriptedDriver d(p, VehicleParams{}, PedalParams{}, kDt);
+  DriverObservation obs;
+  obs.time_s = 1.0;
+  EXPECT_DOUBLE_EQ(d.step(obs).foot.target_position, 0.25);
+  EXPECT_EQ(d.output().foot.stiffness_Npm, 20000.0);
+  obs.time_s = 3.0;
+  EXPECT_DOUBLE_EQ(d.step(obs).brake, 0.4);
+}
+
+TEST(ScriptedDriver, FollowsASpeedSchedule) {
+  ScriptedDriverParams p;
+  p.kind = ScriptedDriverParams::Kind::SpeedSchedule;
+  p.speed_schedule = {{0.0, 20.0}, {10.0, 25.0}};
+  const VehicleParams v;
+  ScriptedDriver d(p, v, PedalParams{}, kDt);
+  DriverObservation obs;
+  obs.time_s = 4.0;          // reference 22 m/s, slope 0.5 m/s^2
+  obs.ego_speed_mps = 21.0;  // wanted: (22 - 21) / 2 + 0.5 = 1.0
+  EXPECT_DOUBLE_EQ(d.step(obs).wanted_accel_mps2, 1.0);
+  EXPECT_NEAR(d.output().foot.target_position, throttle_for_accel(v, 1.0, 21.0), 1e-12);
+  ScriptedDriverParams empty;
+  EXPECT_THROW(ScriptedDriver(empty, v, PedalParams{}, kDt), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace satsim::car
