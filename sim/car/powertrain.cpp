@@ -25,7 +25,7 @@ std::size_t gear_for_speed(const PowertrainParams& p, double speed_mps) {
   double best_err = std::abs(p.gear_ratios_radpm[0] * v - p.peak_omega_radps);
   for (std::size_t n = 1; n < p.gear_ratios_radpm.size(); ++n) {
     const double err = std::abs(p.gear_ratios_radpm[n] * v - p.peak_omega_radps);
-    if (err <= best_err) {
+    if (err < best_err) {
       best = n;
       best_err = err;
     }

@@ -31,7 +31,7 @@ struct PowertrainParams {
 };
 
 // Gear index 0..4 (gear 1..5) for a forward speed: the gear whose engine speed
-// alpha_n * v is closest to peak_omega_radps (ties go to the higher gear). Negative
+// alpha_n * v is closest to peak_omega_radps (ties, such as at standstill, go to the lower gear). Negative
 // speeds count as 0 (first gear).
 std::size_t gear_for_speed(const PowertrainParams& p, double speed_mps);
 

@@ -67,7 +67,21 @@ struct Car {
   double accel_mps2 = 0.0;
 
   btVector3 forward() const { return body->getWorldTransform().getBasis().getColumn(0); }
-  double speed_mps() const { return static_cast<double>(body->getLinearVelocity().dot(forward())); }
+
+  // The chassis point at road level below the centre of mass (at ride height). Its motion
+  // is the car's motion along the road without the body's pitch: when the brakes hold the
+  // tyre contacts still, the body still rocks on its springs, and the centre of mass with it.
+  btVector3 road_point() const {
+    const btTransform& t = body->getWorldTransform();
+    return t * btVector3(0, 0, static_cast<btScalar>(-params.com_height_m));
+  }
+  double road_x() const { return static_cast<double>(road_point().x()); }
+  btVector3 road_point_arm() const { return road_point() - body->getCenterOfMassPosition(); }
+  // Velocity of the road point along the road (x): no vertical bounce, no pitch.
+  double speed_mps() const {
+    const btVector3 r = road_point_arm();
+    return static_cast<double>(body->getLinearVelocity().x() + body->getAngularVelocity().cross(r).x());
+  }
 };
 
 void hash_transform(const btTransform& t, std::uint64_t& h) {
@@ -230,6 +244,26 @@ struct RoadWorld::Impl {
     c.body->applyCentralForce(c.forward() * static_cast<btScalar>(signed_N));
   }
 
+  // Static friction at standstill. Bullet stops the tyre contacts with the brake impulse, but
+  // each wheel's impulse is solved on its own and the body rocks on its springs after a stop,
+  // which leaves the car drifting at a few mm/s, either way. When no engine force acts and
+  // the brakes plus rolling resistance could cancel the remaining speed within one step, the
+  // car is held: the road point's speed is set to exactly 0 (the body keeps its pitch and
+  // bounce about it).
+  void hold_if_stopped(Car& c) {
+    const double brake = std::clamp(c.controls.brake, 0.0, 1.0);
+    const bool engine_off = brake > 0.0 || c.controls.throttle <= 0.0;
+    if (!engine_off) return;
+    const double holding_decel = brake_decel_mps2(c.params.powertrain, brake) +
+                                 c.params.rolling_resistance * kGravity_mps2;
+    const double v = c.speed_mps();
+    if (v == 0.0 || std::abs(v) > holding_decel * params.dt_s) return;
+    // Same expression as speed_mps(), so the held speed is exactly 0.0 in float.
+    btVector3 lin = c.body->getLinearVelocity();
+    lin.setX(-c.body->getAngularVelocity().cross(c.road_point_arm()).x());
+    c.body->setLinearVelocity(lin);
+  }
+
   bool chassis_touching() const {
     const btCollisionObject* a = car(VehicleId::Lead).body.get();
     const btCollisionObject* b = car(VehicleId::Ego).body.get();
@@ -271,7 +305,10 @@ struct RoadWorld::Impl {
     }
     world.stepSimulation(static_cast<btScalar>(params.dt_s), 0);
     ++steps;
-    for (std::size_t i = 0; i < cars.size(); ++i) cars[i].accel_mps2 = (cars[i].speed_mps() - before[i]) / params.dt_s;
+    for (std::size_t i = 0; i < cars.size(); ++i) {
+      hold_if_stopped(cars[i]);
+      cars[i].accel_mps2 = (cars[i].speed_mps() - before[i]) / params.dt_s;
+    }
     contact = chassis_touching();
     collided = contact;
     if (collided) {
@@ -318,8 +355,7 @@ double RoadWorld::time_s() const { return static_cast<double>(impl_->steps) * im
 
 VehicleState RoadWorld::state(VehicleId id) const {
   const Car& c = impl_->car(id);
-  const double com_x = static_cast<double>(c.body->getWorldTransform().getOrigin().x());
-  return {impl_->offset_m + com_x + 0.5 * c.params.length_m, c.speed_mps(), c.accel_mps2};
+  return {impl_->offset_m + c.road_x() + 0.5 * c.params.length_m, c.speed_mps(), c.accel_mps2};
 }
 
 double RoadWorld::bumper_gap_m() const {

@@ -45,9 +45,11 @@ struct VehicleControls {
   double brake = 0.0;     // [0, 1] of max_brake_decel_mps2
 };
 
+// Measured at the chassis point on the road below the centre of mass (at ride height): the
+// car's motion along the road without the body's pitch and bounce on its springs.
 struct VehicleState {
-  double position_m = 0.0;  // FRONT bumper along the road (x), road coordinates
-  double speed_mps = 0.0;   // chassis velocity along its forward axis
+  double position_m = 0.0;  // FRONT bumper along the road (x): road point + length / 2
+  double speed_mps = 0.0;   // road point's velocity along x (exactly 0 while held by the brakes)
   double accel_mps2 = 0.0;  // (speed - speed one step ago) / dt_s
 };
 
