@@ -2,6 +2,7 @@
 # never on sim/, render/, config/ or runner/.
 add_library(satsim_learner STATIC
   algorithm.cpp
+  any_learner.cpp
   boltzmann.cpp
   learner_params.cpp
   normalized_softmax_learner.cpp

@@ -2,6 +2,7 @@
 satsim_add_test(learner_test
   SOURCES
     algorithm_test.cpp
+    any_learner_test.cpp
     boltzmann_test.cpp
     gain_loss_update_test.cpp
     learner_params_test.cpp
