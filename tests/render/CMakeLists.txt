@@ -1,4 +1,15 @@
 # render_test: pixel checks, golden images, PNG read-back and determinism of render/.
 satsim_add_test(render_test
-  SOURCES smoke_test.cpp
-  LIBS satsim_render PNG::PNG)
+  SOURCES
+    test_scenes.cpp
+    golden.cpp
+    png_io_test.cpp
+    font_atlas_test.cpp
+    renderer_test.cpp
+    car_scene_test.cpp
+    hud_test.cpp
+    time_series_test.cpp
+    episode_test.cpp
+    gridworld_picture_test.cpp
+    determinism_test.cpp
+  LIBS satsim_render)

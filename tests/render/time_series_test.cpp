@@ -1,0 +1,38 @@
+#include "render/time_series.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/render/golden.h"
+#include "tests/render/test_scenes.h"
+
+namespace satsim::render {
+namespace {
+
+TEST(TimeSeries, StripHasTheDocumentedSizeAndMatchesGolden) {
+  const auto recs = test::synthetic_episode();
+  TimeSeriesOptions opt;
+  opt.width_px = 640;
+  opt.panel_height_px = 60;
+  EXPECT_EQ(time_series_height_px(opt), 8 + 4 * 60 + 3 * 10 + 26);
+  Renderer r(16, 16);
+  const Image im = render_time_series(r, recs, opt);
+  EXPECT_EQ(im.width_px, 640);
+  EXPECT_EQ(im.height_px, time_series_height_px(opt));
+  const test::GoldenResult g = test::compare_golden(im, "time_series_640.png");
+  EXPECT_TRUE(g.ok) << g.message;
+}
+
+TEST(TimeSeries, CollisionIsMarkedAtItsTime) {
+  const auto recs = test::synthetic_episode();  // collision from 12.5 s, axis 0..20 s
+  TimeSeriesOptions opt;
+  opt.width_px = 78 + 400 + 16;  // plot area 400 px wide: 20 px per second
+  Renderer r(16, 16);
+  const Image im = render_time_series(r, recs, opt);
+  const int x = 78 + 250;  // 12.5 s
+  const int y = 8 + opt.panel_height_px / 2;
+  EXPECT_EQ(im.at(x, y), (Rgba8{150, 0, 140, 255}));
+  EXPECT_NE(im.at(78 + 150, y), (Rgba8{150, 0, 140, 255}));
+}
+
+}  // namespace
+}  // namespace satsim::render
