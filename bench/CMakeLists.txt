@@ -1,3 +1,16 @@
 # learner_bench: hot-step throughput of the learners (owner: learner).
 add_executable(learner_bench learner_bench.cpp)
 target_link_libraries(learner_bench PRIVATE satsim_learner benchmark::benchmark satsim_warnings)
+
+# render_bench: off-screen frame rate of the car scene at 640x360 and 1280x720 (owner: render).
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE satsim_render benchmark::benchmark satsim_warnings)
+
+# sumo_trace: the synthetic driver behind a recorded lead, as CSV for
+# bench/sumo_compare/compare.py (SUMO IDM comparison) (owner: driver).
+add_executable(sumo_trace sumo_compare/sumo_trace.cpp)
+target_link_libraries(sumo_trace PRIVATE satsim_car satsim_warnings)
+
+# sim_bench: simulated seconds per wall second of one car pair (owner: sim/car WORLD).
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE satsim_car benchmark::benchmark satsim_warnings)

@@ -176,10 +176,16 @@ void draw_car_scene(Renderer& r, const car::StepRecord& rec, const SceneOptions&
 }
 
 Image render_snapshot(Renderer& r, const car::StepRecord& rec, const SceneOptions& opt) {
+  Image out;
+  render_snapshot(r, rec, opt, out);
+  return out;
+}
+
+void render_snapshot(Renderer& r, const car::StepRecord& rec, const SceneOptions& opt, Image& out) {
   if (r.width_px() != opt.width_px || r.height_px() != opt.height_px) r.resize(opt.width_px, opt.height_px);
   r.begin_frame(kSky);
   draw_car_scene(r, rec, opt);
-  return r.finish();
+  r.finish_into(out);
 }
 
 }  // namespace satsim::render

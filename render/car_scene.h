@@ -49,5 +49,7 @@ void draw_car_scene(Renderer& renderer, const car::StepRecord& rec, const SceneO
 
 // Resizes the renderer to opt's size if needed, draws one step and returns the picture.
 Image render_snapshot(Renderer& renderer, const car::StepRecord& rec, const SceneOptions& opt);
+// The same into `out`, reusing its storage (for frame loops).
+void render_snapshot(Renderer& renderer, const car::StepRecord& rec, const SceneOptions& opt, Image& out);
 
 }  // namespace satsim::render

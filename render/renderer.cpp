@@ -154,6 +154,7 @@ struct Renderer::Impl {
   std::vector<OverlayVertex> overlay;
   std::vector<OverlayRun> runs;
   std::vector<Image> pictures;
+  std::vector<std::uint8_t> row_scratch;
 
   void make_current() {
     if (OSMesaMakeCurrent(context, framebuffer.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
@@ -503,6 +504,12 @@ void Renderer::image(int x, int y, const Image& picture) {
 }
 
 Image Renderer::finish() {
+  Image out;
+  finish_into(out);
+  return out;
+}
+
+void Renderer::finish_into(Image& out) {
   Impl& m = *impl_;
   m.make_current();
   glViewport(0, 0, m.width, m.height);
@@ -511,20 +518,24 @@ Image Renderer::finish() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   m.draw_mesh();
   m.draw_overlay();
-  Image out(m.width, m.height);
+  out.width_px = m.width;
+  out.height_px = m.height;
   const std::size_t row_bytes = static_cast<std::size_t>(m.width) * 4;
-  std::vector<std::uint8_t> bottom_up(row_bytes * static_cast<std::size_t>(m.height));
+  out.rgba.resize(row_bytes * static_cast<std::size_t>(m.height));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  glReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
   // GL rows run bottom-up; pictures run top-down.
-  for (int y = 0; y < m.height; ++y) {
-    std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row_bytes,
-                bottom_up.data() + static_cast<std::size_t>(m.height - 1 - y) * row_bytes, row_bytes);
+  m.row_scratch.resize(row_bytes);
+  for (int top = 0, bottom = m.height - 1; top < bottom; ++top, --bottom) {
+    std::uint8_t* a = out.rgba.data() + static_cast<std::size_t>(top) * row_bytes;
+    std::uint8_t* b = out.rgba.data() + static_cast<std::size_t>(bottom) * row_bytes;
+    std::memcpy(m.row_scratch.data(), a, row_bytes);
+    std::memcpy(a, b, row_bytes);
+    std::memcpy(b, m.row_scratch.data(), row_bytes);
   }
   for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
   const GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(err) + " while drawing a frame");
-  return out;
 }
 
 }  // namespace satsim::render

@@ -67,6 +67,8 @@ class Renderer {
 
   // Draws the queued frame and reads it back (rows top-down, alpha 255).
   Image finish();
+  // The same into `out`, reusing its storage when the size matches (no allocation per frame).
+  void finish_into(Image& out);
 
  private:
   struct Impl;
