@@ -96,6 +96,16 @@ void hash_transform(const btTransform& t, std::uint64_t& h) {
 
 }  // namespace
 
+const char* to_string(CollisionResponse r) {
+  return r == CollisionResponse::ResetGap ? "reset_gap" : "end_episode";
+}
+
+std::optional<CollisionResponse> parse_collision_response(std::string_view name) {
+  if (name == "end_episode") return CollisionResponse::EndEpisode;
+  if (name == "reset_gap") return CollisionResponse::ResetGap;
+  return std::nullopt;
+}
+
 void validate(const WorldParams& w, const std::string& prefix) {
   require(std::isfinite(w.dt_s) && w.dt_s > 0.0 && w.dt_s <= 0.05, prefix + "dt_s", "in (0, 0.05]");
   require(std::isfinite(w.initial_gap_m) && w.initial_gap_m > 0.0 && w.initial_gap_m <= 500.0,

@@ -12,7 +12,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "sim/car/vehicle_params.h"
 
@@ -24,6 +26,10 @@ enum class CollisionResponse {
   EndEpisode,  // the step with chassis contact is the last: ended() turns true
   ResetGap,    // place the ego reset_gap_m behind the lead at the lead's speed and go on
 };
+
+// Names used in scenario files: "end_episode", "reset_gap".
+const char* to_string(CollisionResponse r);
+std::optional<CollisionResponse> parse_collision_response(std::string_view name);
 
 struct WorldParams {
   double dt_s = 1.0 / 120.0;          // fixed physics step; time = step_count * dt_s

@@ -189,8 +189,8 @@ TEST(RoadWorld, LongDriveStaysFiniteAndPositionsAgreeWithSpeeds) {
   const double travelled = world.state(VehicleId::Lead).position_m - x0_lead;
   EXPECT_GT(travelled, 15000.0);
   // Without rebasing, floats at 17 km have a 2 mm spacing: metres of error by now.
-  EXPECT_NEAR(travelled, distance_lead, 0.2);
-  EXPECT_NEAR(world.state(VehicleId::Ego).position_m, distance_ego, 0.2);
+  EXPECT_NEAR(travelled, distance_lead, 0.05);  // 3.5 mm today; 0.29 m without rebasing
+  EXPECT_NEAR(world.state(VehicleId::Ego).position_m, distance_ego, 0.05);
   EXPECT_NEAR(world.bumper_gap_m(), 40.0, 15.0);
 }
 
@@ -262,6 +262,14 @@ TEST(RoadWorld, ExplicitResetGapPlacesEgoBehindLead) {
   EXPECT_NEAR(world.bumper_gap_m(), 12.5, 1e-3);
   EXPECT_NEAR(world.state(VehicleId::Ego).speed_mps, world.state(VehicleId::Lead).speed_mps, 1e-4);
   EXPECT_THROW(world.reset_gap(0.0), std::invalid_argument);
+}
+
+TEST(RoadWorld, CollisionResponseNamesRoundTrip) {
+  EXPECT_EQ(parse_collision_response("end_episode"), CollisionResponse::EndEpisode);
+  EXPECT_EQ(parse_collision_response("reset_gap"), CollisionResponse::ResetGap);
+  EXPECT_EQ(parse_collision_response("ResetGap"), std::nullopt);
+  EXPECT_STREQ(to_string(CollisionResponse::ResetGap), "reset_gap");
+  EXPECT_STREQ(to_string(CollisionResponse::EndEpisode), "end_episode");
 }
 
 TEST(RoadWorld, ValidationNamesTheField) {
