@@ -60,9 +60,12 @@ const StepRecord& CarFollowingSim::step() {
   const SensorReading sensed =
       sense(params_.sensors, world_.bumper_gap_m(), world_.state(VehicleId::Ego).speed_mps,
             world_.state(VehicleId::Lead).speed_mps);
-  const double intent = out.foot_on_gas ? out.foot.target_position - pedal_.position : 0.0;
-  comfort_.update({pedal.foot_force_N, pedal_spring_force_N(params_.pedal, pedal_.position),
-                   pedal_.velocity_per_s, pedal.haptic_force_N, intent});
+  // Off the gas pedal (braking or between pedals) the foot does no work on it.
+  const bool on_gas = out.foot_on_gas;
+  comfort_.update({on_gas ? pedal.foot_force_N : 0.0,
+                   on_gas ? pedal_spring_force_N(params_.pedal, pedal_.position) : 0.0,
+                   on_gas ? pedal_.velocity_per_s : 0.0, pedal.haptic_force_N,
+                   on_gas ? out.foot.target_position - pedal_.position : 0.0});
   record(sensed, pedal, out, eyes_on);
   return record_;
 }

@@ -13,7 +13,8 @@
 //                          press further (its target is deeper than the pedal by more than
 //                          a deadband): the actuator then opposes the intended motion.
 // Thresholds: 3 N effort is about 15 % of the spring preload (near the force JND of the
-// foot); 0.5 reversals/s is steady following; 2 N of opposing force is below the small action.
+// foot); 1 reversal/s allows the slow corrections of steady following (a synthetic driver
+// with default noise averages about 0.5/s); 2 N of opposing force is below the small action.
 
 #include <cstddef>
 #include <vector>
@@ -23,7 +24,7 @@ namespace satsim::car {
 struct ComfortParams {
   double window_s = 2.0;
   double effort_low_N = 3.0;
-  double reversal_low_per_s = 0.5;
+  double reversal_low_per_s = 1.0;
   double impedance_low_N = 2.0;
   double reversal_deadband_per_s = 0.05;  // pedal speed (travel/s) below which no sign is set
   double intent_deadband = 0.01;          // target - position (travel) counted as pressing

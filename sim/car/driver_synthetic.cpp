@@ -19,8 +19,12 @@ SyntheticDriver::Percept SyntheticDriver::perceive(const DriverObservation& obs,
   if (params_.gap_noise_rel_sd > 0.0 || params_.closing_speed_noise_sd_mps > 0.0) {
     const double rho = std::exp(-dt_s_ / params_.noise_correlation_s);
     const double innovation = std::sqrt(1.0 - rho * rho);
-    gap_error_ = rho * gap_error_ + innovation * params_.gap_noise_rel_sd * rng.normal();
-    closing_error_mps_ = rho * closing_error_mps_ + innovation * params_.closing_speed_noise_sd_mps * rng.normal();
+    gap_error_raw_ = rho * gap_error_raw_ + innovation * params_.gap_noise_rel_sd * rng.normal();
+    closing_error_raw_mps_ =
+        rho * closing_error_raw_mps_ + innovation * params_.closing_speed_noise_sd_mps * rng.normal();
+    const double blend = params_.noise_smoothing_s > 0.0 ? 1.0 - std::exp(-dt_s_ / params_.noise_smoothing_s) : 1.0;
+    gap_error_ += blend * (gap_error_raw_ - gap_error_);
+    closing_error_mps_ += blend * (closing_error_raw_mps_ - closing_error_mps_);
   }
   Percept p;
   p.gap_m = obs.gap_m * (1.0 + gap_error_);
@@ -75,6 +79,7 @@ void check_synthetic_driver_params(const SyntheticDriverParams& p) {
   require(p.gap_noise_rel_sd >= 0.0 && p.gap_noise_rel_sd < 0.5, "gap_noise_rel_sd");
   require(p.closing_speed_noise_sd_mps >= 0.0, "closing_speed_noise_sd_mps");
   require(p.noise_correlation_s > 0.0, "noise_correlation_s");
+  require(p.noise_smoothing_s >= 0.0, "noise_smoothing_s");
   require(p.foot_transfer_s >= 0.0, "foot_transfer_s");
   require(p.brake_margin_mps2 >= 0.0, "brake_margin_mps2");
 }

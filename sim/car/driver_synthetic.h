@@ -25,11 +25,16 @@ struct SyntheticDriverParams {
   // Extrapolate the delayed gap to now with the delayed lead speed and the driver's own
   // speed history (Treiber, Kesting & Helbing 2006, Human Driver Model).
   bool anticipate = true;
-  // Perception errors, first-order (Ornstein-Uhlenbeck) processes as in the HDM:
-  // relative gap error (Weber fraction ~5 %) and closing-speed error.
+  // Perception errors: Ornstein-Uhlenbeck processes as in the HDM (relative gap error,
+  // Weber fraction ~5 %, and closing-speed error) passed through a first-order low-pass
+  // of noise_smoothing_s. A raw OU path is continuous but has white-noise increments,
+  // which a stiff foot would turn into pedal jitter (several reversals a second); the
+  // smoothed error has a continuous derivative. Its sd is sd * sqrt(tau / (tau + tau_f))
+  // = 0.89 sd with the defaults.
   double gap_noise_rel_sd = 0.05;
   double closing_speed_noise_sd_mps = 0.3;
   double noise_correlation_s = 2.0;
+  double noise_smoothing_s = 0.5;
   // Foot transfer from gas to brake (0.45 s, e.g. Olson & Sivak's movement times).
   double foot_transfer_s = 0.45;
   double brake_margin_mps2 = 0.15;   // hysteresis around coasting for pedal changes
@@ -67,8 +72,10 @@ class SyntheticDriver {
   std::size_t head_ = 0;
   bool primed_ = false;
   Percept last_seen_;
-  double gap_error_ = 0.0;             // relative, OU state
-  double closing_error_mps_ = 0.0;     // OU state
+  double gap_error_raw_ = 0.0;         // relative, OU state
+  double closing_error_raw_mps_ = 0.0; // OU state
+  double gap_error_ = 0.0;             // low-passed: what the driver's percept carries
+  double closing_error_mps_ = 0.0;
   FootPlacement placement_;
   DriverOutput out_;
 };
