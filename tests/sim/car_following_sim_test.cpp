@@ -77,6 +77,25 @@ TEST(CarFollowingSim, NoCollisionBehindALeadBrakingAtB) {
   EXPECT_NEAR(last.ego_speed_mps, 0.0, 0.05);
 }
 
+TEST(CarFollowingSim, DelayedDriverRespondsOneDelayAfterTheLead) {
+  // The lead starts braking at t = 10 s. A driver without delay responds within a few
+  // steps (the lead's own speed must first change); with 1 s delay, 1 s later.
+  auto onset_s = [](double delay_s) {
+    SyntheticDriverParams d = quiet_driver(delay_s);
+    CarFollowingSim sim(params_at(25.0, idm_equilibrium_gap_m(d.idm, 25.0)),
+                        LeadProfile::schedule({{0.0, 25.0}, {10.0, 25.0}, {20.0, 10.0}}), d);
+    for (int i = 0; i < 120 * 20; ++i) {
+      const StepRecord& r = sim.step();
+      if (r.time_s > 5.0 && sim.driver_output().wanted_accel_mps2 < -0.05) return r.time_s;
+    }
+    return -1.0;
+  };
+  const double immediate = onset_s(0.0);
+  EXPECT_GT(immediate, 10.0);
+  EXPECT_LT(immediate, 10.5);
+  EXPECT_NEAR(onset_s(1.0) - immediate, 1.0, 2.0 / 120.0);
+}
+
 TEST(CarFollowingSim, HapticForcePushesARelaxedFootBack) {
   auto pedal_after = [](int action, FootMode mode) {
     SyntheticDriverParams d = quiet_driver(1.0);
