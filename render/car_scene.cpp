@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "render/hud.h"
 
@@ -97,6 +98,14 @@ void draw_road(Renderer& r, const car::StepRecord& rec, const SceneOptions& opt)
   }
 }
 
+struct PixelBox {
+  float x0, y0, x1, y1;
+};
+
+bool overlaps(const PixelBox& a, const PixelBox& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
 // Distance labels above the posts, in the overlay so they stay legible.
 void draw_post_labels(Renderer& r, const car::StepRecord& rec, const SceneOptions& opt, const Mat4& vp) {
   if (opt.post_spacing_m <= 0.0) return;
@@ -105,6 +114,7 @@ void draw_post_labels(Renderer& r, const car::StepRecord& rec, const SceneOption
   const int size = std::max(9, static_cast<int>(std::lround(11.0 * opt.height_px / 360.0)));
   // Far posts crowd at the horizon; only the near ones are labelled.
   const double first = next_multiple(ego - 40.0, opt.post_spacing_m);
+  std::vector<PixelBox> drawn;
   for (double wx = first; wx < ego + 120.0; wx += opt.post_spacing_m) {
     // Anchored a metre off the road beside the post, so a view from above does not hide the post.
     const auto p = project_to_pixel(vp, {f(wx - ego), post_y - 1.0f, 1.35f}, opt.width_px, opt.height_px);
@@ -114,6 +124,9 @@ void draw_post_labels(Renderer& r, const car::StepRecord& rec, const SceneOption
     }
     const std::string label = std::to_string(static_cast<long long>(std::llround(wx))) + " m";
     const float w = static_cast<float>(r.text_width(label, size));
+    const PixelBox box{p->x - w / 2 - 2, p->y - static_cast<float>(size) - 2, p->x + w / 2 + 2, p->y + 4};
+    if (std::any_of(drawn.begin(), drawn.end(), [&](const PixelBox& b) { return overlaps(b, box); })) continue;
+    drawn.push_back(box);
     r.text(p->x - w / 2, p->y, label, size, {255, 255, 255, 230});
   }
 }
@@ -149,9 +162,9 @@ Mat4 scene_camera(const car::StepRecord& rec, const SceneOptions& opt) {
     }
     case CameraKind::chase:
     default: {
-      const float fov_chase = 50.0f * kPi / 180.0f;
+      const float fov_chase = 40.0f * kPi / 180.0f;
       return perspective(fov_chase, aspect, 0.5f, 2000.0f) *
-             look_at({ego.x - 9.0f, 0.0f, 3.2f}, {ego.x + 15.0f, 0.0f, 0.9f}, {0, 0, 1});
+             look_at({ego.x - 12.0f, 0.0f, 3.8f}, {ego.x + 22.0f, 0.0f, 0.6f}, {0, 0, 1});
     }
   }
 }

@@ -73,8 +73,8 @@ HudLayout hud_layout(int width_px, int height_px) {
   const int pad = scaled(8, s);
   l.text_panel = {pad, pad, scaled(304, s), scaled(98, s)};
   const int row_h = scaled(17, s);
-  l.bar_panel = {pad, height_px - pad - 4 * row_h - scaled(8, s), scaled(292, s), 4 * row_h + scaled(8, s)};
-  const int bar_x = l.bar_panel.x + scaled(58, s), bar_w = scaled(150, s), bar_h = scaled(10, s);
+  l.bar_panel = {pad, height_px - pad - 4 * row_h - scaled(8, s), scaled(262, s), 4 * row_h + scaled(8, s)};
+  const int bar_x = l.bar_panel.x + scaled(52, s), bar_w = scaled(130, s), bar_h = scaled(10, s);
   const int first_row = l.bar_panel.y + scaled(4, s) + (row_h - bar_h) / 2;
   l.pedal_bar = {bar_x, first_row, bar_w, bar_h};
   l.brake_bar = {bar_x, first_row + row_h, bar_w, bar_h};

@@ -33,15 +33,15 @@ TEST(Hud, PedalBarIsAsLongAsThePedalPosition) {
   SceneOptions opt;
   Renderer r(opt.width_px, opt.height_px);
   const HudLayout l = hud_layout(opt.width_px, opt.height_px);
-  ASSERT_EQ(l.pedal_bar.w, 150);
+  ASSERT_EQ(l.pedal_bar.w, 130);
   car::StepRecord rec = test::sample_record();
   for (double pedal : {0.0, 0.42, 0.8, 1.0}) {
     rec.pedal_position = pedal;
     const Image im = render_snapshot(r, rec, opt);
     const int row = l.pedal_bar.y + l.pedal_bar.h / 2;
     const int filled = count_in_row(im, row, l.pedal_bar.x - 5, l.pedal_bar.x + l.pedal_bar.w + 5, kHudPedalFill);
-    EXPECT_EQ(filled, static_cast<int>(std::lround(pedal * 150))) << "pedal " << pedal;
-    EXPECT_EQ(count_in_row(im, row, l.pedal_bar.x, l.pedal_bar.x + l.pedal_bar.w, kHudBarBackground), 150 - filled);
+    EXPECT_EQ(filled, static_cast<int>(std::lround(pedal * 130))) << "pedal " << pedal;
+    EXPECT_EQ(count_in_row(im, row, l.pedal_bar.x, l.pedal_bar.x + l.pedal_bar.w, kHudBarBackground), 130 - filled);
     // Filled from the left edge.
     if (filled > 0) {
       EXPECT_EQ(im.at(l.pedal_bar.x, row), kHudPedalFill);
@@ -60,7 +60,7 @@ TEST(Hud, HapticBarUsesTheFullScaleForce) {
   const Image im = render_snapshot(r, rec, opt);
   EXPECT_EQ(count_in_row(im, l.haptic_bar.y + l.haptic_bar.h / 2, l.haptic_bar.x, l.haptic_bar.x + l.haptic_bar.w,
                          kHudHapticFill),
-            90);
+            78);  // 12 / 20 of 130 px
 }
 
 TEST(Hud, EyesOffIndicatorPresentOnlyWhileLookingAway) {
