@@ -14,7 +14,8 @@ namespace satsim::car {
 struct PedalParams {
   double travel_m = 0.06;              // pad travel from released to floored
   // Pedal arm plus the resting foot and shank referred to the pad. The foot rides on the
-  // pedal, so its mass moves with it; about 1 kg keeps the pedal-foot mode near 6 Hz.
+  // pedal, so its mass moves with it; with 1 kg the pedal-foot mode of a relaxed foot
+  // (1.5 kN/m with the spring) is near 6 Hz.
   double moving_mass_kg = 1.0;
   double spring_preload_N = 20.0;      // return spring force when released
   double spring_stiffness_Npm = 333.3; // 20 N more over 60 mm: about 40 N floored
@@ -23,9 +24,10 @@ struct PedalParams {
   // preload, clearly felt but easy to override; 25 N exceeds the preload, comparable to
   // the whole spring at mid travel, so a relaxed foot is pushed back noticeably.
   std::array<double, 3> haptic_forces_N = {0.0, 10.0, 25.0};
-  // Sub-steps per call: the foot's stiffness (up to ~6 kN/m on 1 kg, ~80 rad/s) is
-  // stiffer than the car, so each 1/120 s step is split; with semi-implicit Euler and
-  // implicit damping, omega*dt_sub = 0.17 is far inside the stability limit of 2.
+  // Sub-steps per call: the foot (6 kN/m resisting, 20 kN/m for the scripted tracking
+  // foot: 80-140 rad/s on 1 kg) is far stiffer than the car, so each 1/120 s step is split
+  // in four; with semi-implicit Euler (velocity first, damping implicit) omega*dt_sub =
+  // 0.17-0.30, far inside the stability limit of 2 and accurate to a few per cent in phase.
   int substeps = 4;
 };
 
