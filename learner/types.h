@@ -25,8 +25,13 @@ constexpr ActionMask all_actions(std::uint32_t n) { return (ActionMask{1} << n) 
 
 constexpr bool contains(ActionMask mask, ActionId a) { return ((mask >> a) & 1u) != 0u; }
 
+// Number of members. A SWAR bit count rather than std::popcount, which without -mpopcnt
+// (the baseline x86-64 target) becomes a libgcc call in the hot step.
 constexpr std::uint32_t set_size(ActionMask mask) {
-  return static_cast<std::uint32_t>(std::popcount(mask));
+  std::uint32_t x = mask - ((mask >> 1) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+  x = (x + (x >> 4)) & 0x0F0F0F0Fu;
+  return (x * 0x01010101u) >> 24;
 }
 
 // The k-th member (0-based, in increasing action order) of a mask with more than k members.
