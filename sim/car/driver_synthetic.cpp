@@ -7,13 +7,22 @@
 
 namespace satsim::car {
 
+namespace {
+
+// Checked before the delay line is sized from them.
+std::size_t delay_steps(const SyntheticDriverParams& params, double dt_s) {
+  check_synthetic_driver_params(params);
+  if (!(dt_s > 0.0)) throw std::invalid_argument("driver: dt_s must be > 0");
+  return static_cast<std::size_t>(std::lround(params.reaction_delay_s / dt_s));
+}
+
+}  // namespace
+
 SyntheticDriver::SyntheticDriver(const SyntheticDriverParams& params, const VehicleParams& vehicle,
                                  const PedalParams& pedal, double dt_s)
     : params_(params), vehicle_(vehicle), pedal_(pedal), dt_s_(dt_s),
-      delay_line_(static_cast<std::size_t>(std::lround(params.reaction_delay_s / dt_s)) + 1),
-      placement_(params.foot_transfer_s, params.brake_margin_mps2) {
-  check_synthetic_driver_params(params);
-}
+      delay_line_(delay_steps(params, dt_s) + 1),
+      placement_(params.foot_transfer_s, params.brake_margin_mps2) {}
 
 SyntheticDriver::Percept SyntheticDriver::perceive(const DriverObservation& obs, Rng& rng) {
   if (params_.gap_noise_rel_sd > 0.0 || params_.closing_speed_noise_sd_mps > 0.0) {

@@ -215,3 +215,16 @@ TEST(ScriptedDriver, FollowsASpeedSchedule) {
 
 }  // namespace
 }  // namespace satsim::car
+
+namespace satsim::car {
+namespace {
+
+TEST(SyntheticDriver, BadParamsAreRejectedBeforeUse) {
+  SyntheticDriverParams p;
+  p.reaction_delay_s = -1.0;
+  EXPECT_THROW(SyntheticDriver(p, VehicleParams{}, PedalParams{}, kDt), std::invalid_argument);
+  EXPECT_THROW(SyntheticDriver(SyntheticDriverParams{}, VehicleParams{}, PedalParams{}, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace satsim::car
