@@ -1,2 +1,5 @@
-add_library(satsim_config INTERFACE)
-target_link_libraries(satsim_config INTERFACE satsim_core)
+# config: reads scenario files (TOML, toml++) into the model structs of learner/ and
+# sim/, strictly: unknown keys, wrong types and out-of-range values are errors.
+add_library(satsim_config STATIC toml_reader.cpp gridworld_scenario.cpp scenario.cpp)
+target_link_libraries(satsim_config PUBLIC satsim_core satsim_learner satsim_gridworld tomlplusplus::tomlplusplus
+  PRIVATE satsim_warnings)

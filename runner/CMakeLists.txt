@@ -1,2 +1,4 @@
-add_library(satsim_runner INTERFACE)
-target_link_libraries(satsim_runner INTERFACE satsim_core)
+# runner: where learner/ meets sim/ — experiments, their statistics and their output files.
+add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experiment.cpp gridworld_outputs.cpp)
+target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json satsim_warnings)

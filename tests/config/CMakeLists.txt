@@ -1,1 +1,1 @@
-# tests for config: see tests/CMakeLists.txt (satsim_add_test)
+satsim_add_test(config_test SOURCES toml_reader_test.cpp gridworld_scenario_test.cpp LIBS satsim_config)

@@ -1,1 +1,1 @@
-# tests for runner: see tests/CMakeLists.txt (satsim_add_test)
+satsim_add_test(runner_test SOURCES statistics_test.cpp gridworld_experiment_test.cpp LIBS satsim_runner)

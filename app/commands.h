@@ -1,0 +1,40 @@
+#pragma once
+// The satsim subcommands. Each returns the process exit code: 0 success, 1 a
+// failure while running, 2 bad input (a file, a flag), with a one-line message.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace satsim::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct RunOptions {
+  std::string file;
+  std::string out_dir;                  // default: out/<scenario file stem>
+  int threads = 0;                      // 0 = all cores
+  std::optional<std::uint64_t> seed;    // overrides the scenario's seed
+  std::vector<std::string> overrides;   // "key.path=value"
+  bool quiet = false;
+};
+int run_command(const RunOptions& options);
+
+int validate_command(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+
+struct BenchPaperOptions {
+  int learners = 0;       // 0 = the default scale (see bench_paper.cpp)
+  int epochs = 0;         // 0 = the default
+  std::string out_dir = "out/bench-paper";
+  int threads = 0;
+  std::vector<std::string> sections{"4.2", "4.3", "4.4"};
+};
+int bench_paper_command(const BenchPaperOptions& options);
+
+// Threads to use for a request of `requested` (0 = hardware concurrency).
+int resolve_threads(int requested);
+
+}  // namespace satsim::app

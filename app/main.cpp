@@ -1,0 +1,66 @@
+// satsim: the one command-line tool. Subcommands live in their own files; this file
+// only wires flags to them (CLI11 is slow to compile, so it stays in one .cpp).
+
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "satsim/version.h"
+
+int main(int argc, char** argv) {
+  using namespace satsim::app;
+  CLI::App app{"satsim: satisficing Q-learning for haptic driver support, and the paper's gridworlds"};
+  app.set_version_flag("--version", std::string("satsim ") + satsim::kVersion);
+  app.require_subcommand(1);
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario headless and write its outputs");
+  run_cmd->add_option("file", run.file, "Scenario file (TOML)")->required();
+  run_cmd->add_option("--out", run.out_dir, "Output folder (default: out/<scenario name>)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->check(CLI::Range(0, 1024));
+  run_cmd->add_option("--seed", run.seed, "Root seed, overriding the scenario's `seed`");
+  run_cmd->add_option("--set", run.overrides, "Override a key: --set learner.gamma=0.99 (repeatable)");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+
+  std::vector<std::string> validate_files, validate_overrides;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  validate_cmd->add_option("files", validate_files, "Scenario files")->required();
+  validate_cmd->add_option("--set", validate_overrides, "Override a key, as for run");
+
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Reproductions and benchmarks");
+  bench_cmd->require_subcommand(1);
+  BenchPaperOptions paper;
+  CLI::App* paper_cmd = bench_cmd->add_subcommand("paper", "Reproduce the paper's Section 4 experiments");
+  paper_cmd->add_option("--learners", paper.learners, "Learners per configuration (the paper: 1000)")
+      ->check(CLI::Range(1, 1000000));
+  paper_cmd->add_option("--epochs", paper.epochs, "Learning epochs per learner")->check(CLI::Range(100, 100000000));
+  paper_cmd->add_option("--out", paper.out_dir, "Output folder");
+  paper_cmd->add_option("--threads", paper.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  paper_cmd->add_option("--sections", paper.sections, "Which sections: 4.2 4.3 4.4")
+      ->check(CLI::IsMember({"4.2", "4.3", "4.4"}));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other input error, and the same exit code.
+    std::string message = e.what();
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    std::fprintf(stderr, "satsim: %s (see satsim --help)\n", message.c_str());
+    return kExitBadInput;
+  }
+
+  if (run_cmd->parsed()) return run_command(run);
+  if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
+  if (paper_cmd->parsed()) return bench_paper_command(paper);
+  return kExitBadInput;
+}

@@ -1,0 +1,65 @@
+#pragma once
+// The gridworld scenario: everything a Section 4 experiment depends on, with the
+// paper's values as defaults. Loaded from TOML (scenarios/README.md documents every
+// key) and written back out as the "effective scenario" of a run, which reproduces
+// the run exactly when run alone.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "config/toml_reader.h"
+#include "learner/algorithm.h"
+#include "learner/learner_params.h"
+#include "sim/gridworld/grid_world.h"
+#include "sim/gridworld/random_world.h"
+
+namespace satsim::config {
+
+struct GridExperimentParams {
+  int learners = 100;                 // K independent learners per world (the paper: 1000)
+  int epochs = 20000;                 // E learning epochs per learner
+  int test_every = 100;               // a test trial every N epochs (the paper: 100)
+  int learning_step_cap = 10000;      // a learning epoch stops here (counted and reported)
+  int test_step_cap = 1000;           // a test trial stops here; it then counts as not reaching the goal
+  int steady_points = 10;             // steady state = mean of the last N test points (Section 4.3)
+  int running_mean_points = 5;        // convergence: running mean of N test points ...
+  double convergence_tolerance = 0;   // ... within this fraction of the steady state; 0 = the paper's
+                                      // 0.2 / 0.3 / 0.4 for rc >= 0.99 / >= 0.9 / below
+};
+
+enum class TableOutput { None, First, All };
+
+struct GridScenario {
+  std::string name;
+  std::uint64_t seed = 1;
+
+  // World: a map (file or inline text) or random worlds (Section 4.3).
+  std::string map_file;               // resolved path, empty when inline or random
+  std::string map_text;               // the map itself (read from map_file when given)
+  bool random_world = false;
+  grid::RandomWorldSpec random;
+  int worlds = 1;                     // number of random worlds (each gets `learners` learners)
+  double rc = 0.9;                    // probability the intended move happens
+  grid::GridRewards rewards;
+
+  std::vector<learner::Algorithm> algorithms{learner::Algorithm::Satisficing};
+  learner::LearnerParams learner;
+  GridExperimentParams experiment;
+  TableOutput tables = TableOutput::First;
+};
+
+// The paper's convergence tolerance for a slip level (Section 4.3).
+double paper_convergence_tolerance(double rc);
+
+// Reads and checks a gridworld scenario from a parsed document. `base_dir` resolves
+// a relative map path. Throws InputError on any problem.
+GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path& base_dir);
+
+// The effective scenario as TOML: every key with its value, the map inline.
+toml::table grid_scenario_to_toml(const GridScenario& s);
+
+}  // namespace satsim::config

@@ -1,0 +1,250 @@
+#include "config/toml_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace satsim::config {
+namespace {
+
+constexpr const char* kCommandLine = "<command line>";
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+std::string format_number(double v) {
+  std::ostringstream ss;
+  ss.precision(12);
+  ss << v;
+  return ss.str();
+}
+
+std::string describe(const Range& r) {
+  const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
+  if (has_min && has_max)
+    return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " + format_number(r.max) +
+           (r.max_open ? ")" : "]");
+  if (has_min) return std::string(r.min_open ? "> " : ">= ") + format_number(r.min);
+  return std::string(r.max_open ? "< " : "<= ") + format_number(r.max);
+}
+
+// Parses the text of an override as a TOML value; bare words are taken as strings
+// so that --set learner.algorithm=softmax works without shell-quoted quotes.
+toml::table parse_override_value(const Override& o) {
+  try {
+    return toml::parse("v = " + o.value_text);
+  } catch (const toml::parse_error&) {
+    toml::table t;
+    t.insert("v", o.value_text);
+    return t;
+  }
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos)
+    throw InputError({kCommandLine, 0, 0}, "--set", "expected key.path=value, got '" + std::string(text) + "'");
+  Override o{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  if (o.key_path.empty() || o.key_path.front() == '.' || o.key_path.back() == '.' ||
+      o.key_path.find("..") != std::string::npos)
+    throw InputError({kCommandLine, 0, 0}, "--set", "bad key path '" + o.key_path + "'");
+  return o;
+}
+
+Document parse_document(std::string_view text, const std::string& file, const std::vector<Override>& overrides) {
+  Document doc;
+  doc.file = file;
+  try {
+    doc.root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError({file, static_cast<int>(b.line), static_cast<int>(b.column)}, "",
+                     std::string(e.description()));
+  }
+  for (const Override& o : overrides) {
+    toml::table* table = &doc.root;
+    std::string walked;
+    std::string_view rest = o.key_path;
+    while (true) {
+      const auto dot = rest.find('.');
+      const std::string part(rest.substr(0, dot));
+      if (dot == std::string_view::npos) {
+        toml::table value = parse_override_value(o);
+        table->insert_or_assign(part, std::move(*value.get("v")));
+        break;
+      }
+      walked += (walked.empty() ? "" : ".") + part;
+      toml::node* child = table->get(part);
+      if (child == nullptr) {
+        table->insert(part, toml::table{});
+        child = table->get(part);
+      }
+      if (!child->is_table())
+        throw InputError({kCommandLine, 0, 0}, walked, "--set " + o.key_path + ": '" + walked + "' is " +
+                                                           type_name(*child) + ", not a table");
+      table = child->as_table();
+      rest = rest.substr(dot + 1);
+    }
+    doc.overridden_keys.insert(o.key_path);
+  }
+  return doc;
+}
+
+Section::Section(const Document& doc, const toml::table& table, std::string path)
+    : doc_(&doc), table_(&table), path_(std::move(path)) {}
+
+Section root_section(const Document& doc) { return Section(doc, doc.root, ""); }
+
+std::string Section::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+bool Section::has(std::string_view key) const { return table_->get(key) != nullptr; }
+
+bool Section::is_string(std::string_view key) const {
+  const toml::node* n = table_->get(key);
+  return n != nullptr && n->is_string();
+}
+
+const toml::node* Section::lookup(std::string_view key) {
+  used_.insert(std::string(key));
+  return table_->get(key);
+}
+
+InputLocation Section::location_of(std::string_view key) const {
+  const std::string full = key_path(key);
+  if (doc_->overridden_keys.count(full) != 0) return {kCommandLine, 0, 0};
+  const toml::node* n = table_->get(key);
+  const toml::source_region& src = n != nullptr ? n->source() : table_->source();
+  return {doc_->file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)};
+}
+
+void Section::fail(std::string_view key, const std::string& message) const {
+  throw InputError(location_of(key), key_path(key), message);
+}
+
+void Section::fail_here(const std::string& message) const {
+  const toml::source_region& src = table_->source();
+  throw InputError({doc_->file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
+                   path_, message);
+}
+
+double Section::checked(std::string_view key, double value, Range range) const {
+  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + format_number(value));
+  const bool low = range.min_open ? !(value > range.min) : !(value >= range.min);
+  const bool high = range.max_open ? !(value < range.max) : !(value <= range.max);
+  if (low || high) fail(key, "must be " + describe(range) + ", got " + format_number(value));
+  return value;
+}
+
+double Section::number(std::string_view key, double fallback, Range range) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  if (auto i = n->value_exact<std::int64_t>()) return checked(key, static_cast<double>(*i), range);
+  if (auto d = n->value_exact<double>()) return checked(key, *d, range);
+  fail(key, "must be a number, got " + type_name(*n));
+}
+
+double Section::required_number(std::string_view key, Range range) {
+  if (!has(key)) fail(key, "is required");
+  return number(key, 0.0, range);
+}
+
+std::int64_t Section::integer(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  const auto i = n->value_exact<std::int64_t>();
+  if (!i) fail(key, "must be an integer, got " + type_name(*n));
+  if (*i < min || *i > max)
+    fail(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(*i));
+  return *i;
+}
+
+std::uint64_t Section::seed(std::string_view key, std::uint64_t fallback) {
+  return static_cast<std::uint64_t>(
+      integer(key, static_cast<std::int64_t>(fallback), 0, std::numeric_limits<std::int64_t>::max()));
+}
+
+bool Section::boolean(std::string_view key, bool fallback) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  const auto b = n->value_exact<bool>();
+  if (!b) fail(key, "must be true or false, got " + type_name(*n));
+  return *b;
+}
+
+std::string Section::text(std::string_view key, std::string fallback) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  const auto s = n->value_exact<std::string>();
+  if (!s) fail(key, "must be a string, got " + type_name(*n));
+  return *s;
+}
+
+std::string Section::choice(std::string_view key, std::string fallback, const std::vector<std::string>& allowed) {
+  std::string v = text(key, std::move(fallback));
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "must be one of " + list + ", got '" + v + "'");
+}
+
+std::vector<std::string> Section::text_list(std::string_view key, std::vector<std::string> fallback) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  if (auto s = n->value_exact<std::string>()) return {*s};  // a single string is a list of one
+  const toml::array* a = n->as_array();
+  if (a == nullptr) fail(key, "must be a string or an array of strings, got " + type_name(*n));
+  std::vector<std::string> out;
+  for (const toml::node& e : *a) {
+    const auto s = e.value_exact<std::string>();
+    if (!s) fail(key, "must be an array of strings, found " + type_name(e));
+    out.push_back(*s);
+  }
+  if (out.empty()) fail(key, "must not be empty");
+  return out;
+}
+
+std::vector<double> Section::number_list(std::string_view key, std::vector<double> fallback, Range range) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return fallback;
+  const toml::array* a = n->as_array();
+  if (a == nullptr) fail(key, "must be an array of numbers, got " + type_name(*n));
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    if (auto i = e.value_exact<std::int64_t>()) out.push_back(checked(key, static_cast<double>(*i), range));
+    else if (auto d = e.value_exact<double>()) out.push_back(checked(key, *d, range));
+    else fail(key, "must be an array of numbers, found " + type_name(e));
+  }
+  return out;
+}
+
+std::optional<Section> Section::section(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_table()) fail(key, "must be a table, got " + type_name(*n));
+  return Section(*doc_, *n->as_table(), key_path(key));
+}
+
+void Section::finish() const {
+  for (const auto& [k, v] : *table_) {
+    const std::string key(k.str());
+    if (used_.count(key) == 0) fail(key, "unknown key");
+  }
+}
+
+}  // namespace satsim::config

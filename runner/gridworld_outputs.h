@@ -1,0 +1,28 @@
+#pragma once
+// The files a gridworld run writes (documented in the README, "Outputs"):
+//   curve.csv      a row per algorithm and test point, pooled over learners and worlds
+//   worlds.csv     a row per algorithm and world: steady state and convergence epoch
+//   summary.json   one object per algorithm (see gridworld_summary_json)
+//   tables/*.tables  learned tables (learner/table_io.h format)
+//   scenario.toml  the effective scenario: running it alone repeats the run
+
+#include <string>
+#include <vector>
+
+#include "config/gridworld_scenario.h"
+#include "runner/gridworld_experiment.h"
+#include "runner/output_set.h"
+
+namespace satsim::runner {
+
+std::string curve_csv(const std::vector<AlgorithmResult>& results);
+std::string worlds_csv(const std::vector<AlgorithmResult>& results);
+std::string gridworld_summary_json(const config::GridScenario& s, const std::vector<AlgorithmResult>& results);
+
+// Every output of a finished gridworld run.
+OutputSet gridworld_outputs(const config::GridScenario& s, const std::vector<AlgorithmResult>& results);
+
+// Formats a number for CSV: shortest text that reads back to the same double.
+std::string csv_number(double v);
+
+}  // namespace satsim::runner

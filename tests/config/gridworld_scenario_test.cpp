@@ -1,0 +1,117 @@
+#include "config/gridworld_scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "config/scenario.h"
+
+namespace satsim::config {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
+
+GridScenario load_text(const std::string& text, const std::vector<Override>& ov = {}) {
+  return std::get<GridScenario>(load_scenario_text(text, "t.toml", kScenarios, ov).spec);
+}
+
+std::string error_of(const std::string& text, const std::vector<Override>& ov = {}) {
+  try {
+    load_text(text, ov);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kMinimal = "mode = \"gridworld\"\n[world]\nmap = \"maps/figure1.txt\"\n";
+
+TEST(GridScenario, DefaultsAreThePapers) {
+  const GridScenario s = load_text(kMinimal);
+  EXPECT_EQ(s.learner.gamma, 0.95);
+  EXPECT_EQ(s.learner.tremble_H, 0.001);
+  EXPECT_EQ(s.learner.tremble_decay, 0.999);
+  EXPECT_EQ(s.learner.greedy_probability, 0.925);
+  EXPECT_EQ(s.learner.alpha.kind, learner::AlphaSchedule::Kind::PaperDecay);
+  EXPECT_EQ(s.rewards.goal, 1.0);
+  EXPECT_EQ(s.rewards.collision, -1.0);
+  EXPECT_EQ(s.rewards.step, 0.0);
+  EXPECT_EQ(s.experiment.test_every, 100);
+  EXPECT_EQ(s.algorithms, std::vector<learner::Algorithm>{learner::Algorithm::Satisficing});
+  EXPECT_FALSE(s.map_text.empty());
+}
+
+TEST(GridScenario, EveryShippedGridworldScenarioLoads) {
+  int count = 0;
+  for (const auto& dir : {kScenarios, kScenarios / "gridworld", kScenarios / "paper"})
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (e.path().extension() != ".toml") continue;
+      SCOPED_TRACE(e.path().string());
+      const LoadedScenario l = load_scenario(e.path());
+      if (std::holds_alternative<GridScenario>(l.spec)) ++count;
+    }
+  EXPECT_GE(count, 6);
+}
+
+TEST(GridScenario, ErrorsNameFileLineAndKey) {
+  EXPECT_EQ(error_of(""), "t.toml:1:1: mode: is required (\"gridworld\")");
+  EXPECT_EQ(error_of("mode = \"grid\"\n"), "t.toml:1:8: mode: must be one of gridworld, got 'grid'");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n"),
+            "t.toml:1:1: world: is required (a [world] table with map, map_text or [world.random])");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "rc = 1.5\n"), "t.toml:4:6: world.rc: must be (0, 1], got 1.5");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "[learner]\nalgorithms = [\"sat\"]\n"),
+            "t.toml:5:14: learner.algorithms: unknown algorithm 'sat' (one of satisficing, softmax, boltzmann, "
+            "epsilon_greedy, greedy, normalized_softmax)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "[experiment]\nlearners = 0\n"),
+            "t.toml:5:12: experiment.learners: must be in [1, 1000000], got 0");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "[experiment]\nepochs = 50\n"),
+            "t.toml:4:1: experiment.test_every: must not exceed experiment.epochs");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap = \"maps/none.txt\"\n"),
+            "t.toml:3:7: world.map: cannot read map file " + (kScenarios / "maps/none.txt").string());
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap = \"maps/figure1.txt\"\n[world.random]\nobstacles = 3\n"),
+            "t.toml:2:1: world: needs exactly one of map (a file), map_text (inline) or [world.random]");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.random]\nwidth = 2\nheight = 2\nobstacles = 3\n"),
+            "t.toml:5:13: world.random.obstacles: must leave the start and goal free: at most 2");
+}
+
+TEST(GridScenario, InlineMapErrorsKeepTheMapsOwnLine) {
+  const std::string e = error_of("mode = \"gridworld\"\n[world]\nmap_text = \"S..\\n..X\\n\"\n");
+  EXPECT_EQ(e.substr(0, 25), "t.toml:3:12: world.map_te");
+  EXPECT_NE(e.find("map_text:"), std::string::npos) << e;
+}
+
+TEST(GridScenario, OverridesAreValidatedLikeTheFile) {
+  EXPECT_EQ(load_text(kMinimal, {{"learner.gamma", "0.995"}}).learner.gamma, 0.995);
+  EXPECT_EQ(error_of(kMinimal, {{"learner.gama", "0.995"}}), "<command line>: learner.gama: unknown key");
+  EXPECT_EQ(error_of(kMinimal, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be [0, 1], got 2");
+  EXPECT_EQ(load_text(kMinimal, {{"learner.alpha", "0.1"}}).learner.alpha.kind,
+            learner::AlphaSchedule::Kind::Constant);
+}
+
+TEST(GridScenario, EffectiveScenarioRoundTripsExactly) {
+  const GridScenario s = load_text(std::string(kMinimal) +
+                                   "[learner]\nalgorithms = [\"satisficing\", \"softmax\"]\ngamma = 0.995\n"
+                                   "alpha = 0.1\ncaution_q = 1.25\n[rewards]\nstep = -0.01\n",
+                                   {{"seed", "99"}});
+  std::ostringstream first;
+  first << grid_scenario_to_toml(s);
+  const GridScenario again = load_text(first.str());
+  std::ostringstream second;
+  second << grid_scenario_to_toml(again);
+  EXPECT_EQ(first.str(), second.str());
+  EXPECT_EQ(again.seed, 99u);
+  EXPECT_EQ(again.learner.gamma, 0.995);
+  EXPECT_EQ(again.learner.caution_q, 1.25);
+  EXPECT_EQ(again.rewards.step, -0.01);
+  EXPECT_EQ(again.map_text, s.map_text);
+}
+
+TEST(PaperConvergenceTolerance, IsTwentyThirtyFortyPercent) {
+  EXPECT_EQ(paper_convergence_tolerance(0.99), 0.2);
+  EXPECT_EQ(paper_convergence_tolerance(0.9), 0.3);
+  EXPECT_EQ(paper_convergence_tolerance(0.6), 0.4);
+}
+
+}  // namespace
+}  // namespace satsim::config

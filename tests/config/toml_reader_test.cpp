@@ -1,0 +1,87 @@
+#include "config/toml_reader.h"
+
+#include <gtest/gtest.h>
+
+namespace satsim::config {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(TomlReader, ReadsTypedValuesWithDefaults) {
+  const Document doc = parse_document("a = 1\nb = 2.5\nc = true\nd = \"x\"\n[t]\ne = [1, 2]\n", "f.toml");
+  Section root = root_section(doc);
+  EXPECT_EQ(root.number("a", 0), 1.0);  // an integer is a number
+  EXPECT_EQ(root.number("b", 0), 2.5);
+  EXPECT_EQ(root.boolean("c", false), true);
+  EXPECT_EQ(root.text("d", ""), "x");
+  EXPECT_EQ(root.number("absent", 7.0), 7.0);
+  Section t = *root.section("t");
+  EXPECT_EQ(t.number_list("e", {}), (std::vector<double>{1, 2}));
+  t.finish();
+  root.finish();
+}
+
+TEST(TomlReader, UnknownKeyNamesFileLineColumnAndPath) {
+  const Document doc = parse_document("[learner]\ngamma = 0.9\ngama = 0.9\n", "s.toml");
+  Section root = root_section(doc);
+  Section l = *root.section("learner");
+  (void)l.number("gamma", 0);
+  EXPECT_EQ(error_of([&] { l.finish(); }), "s.toml:3:8: learner.gama: unknown key");
+}
+
+TEST(TomlReader, WrongTypeAndRange) {
+  const Document doc = parse_document("x = \"fast\"\ny = 1.5\nz = 2.5\n", "s.toml");
+  Section root = root_section(doc);
+  EXPECT_EQ(error_of([&] { root.number("x", 0); }), "s.toml:1:5: x: must be a number, got a string");
+  EXPECT_EQ(error_of([&] { root.number("y", 0, closed(0, 1)); }), "s.toml:2:5: y: must be [0, 1], got 1.5");
+  EXPECT_EQ(error_of([&] { root.integer("z", 0, 0, 9); }), "s.toml:3:5: z: must be an integer, got a float");
+}
+
+TEST(TomlReader, NanAndInfinityAreRejected) {
+  const Document doc = parse_document("x = nan\ny = -inf\n", "s.toml");
+  Section root = root_section(doc);
+  EXPECT_EQ(error_of([&] { root.number("x", 0); }), "s.toml:1:5: x: must be a finite number, got nan");
+  EXPECT_EQ(error_of([&] { root.number("y", 0); }), "s.toml:2:5: y: must be a finite number, got -inf");
+}
+
+TEST(TomlReader, SyntaxErrorsAndDuplicateKeysCarryLineAndColumn) {
+  EXPECT_EQ(error_of([] { parse_document("a = 1\na = 2\n", "d.toml"); }),
+            "d.toml:2:5: Error while parsing key-value pair: cannot redefine existing integer 'a'");
+  EXPECT_EQ(error_of([] { parse_document("[x]\n[x]\n", "d.toml"); }),
+            "d.toml:2:1: Error while parsing table header: cannot redefine existing table 'x'");
+  EXPECT_EQ(error_of([] { parse_document("a = \n", "e.toml"); }),
+            "e.toml:1:5: Error while parsing key-value pair: expected value, saw '\\n'");
+  EXPECT_EQ(error_of([] { parse_document("a = 99999999999999999999\n", "h.toml"); }),
+            "h.toml:1:25: Error while parsing decimal integer: '99999999999999999999' is not representable in 64 bits");
+}
+
+TEST(TomlReader, OverridesReplaceAndAddValuesAndAreLocatedOnTheCommandLine) {
+  const Document doc =
+      parse_document("[learner]\ngamma = 0.9\n", "s.toml",
+                     {parse_override("learner.gamma=0.99"), parse_override("learner.name=soft"),
+                      parse_override("world.rc=2")});
+  Section root = root_section(doc);
+  Section l = *root.section("learner");
+  EXPECT_EQ(l.number("gamma", 0), 0.99);
+  EXPECT_EQ(l.text("name", ""), "soft");  // a bare word is a string
+  Section w = *root.section("world");
+  EXPECT_EQ(error_of([&] { w.number("rc", 0, closed(0, 1)); }), "<command line>: world.rc: must be [0, 1], got 2");
+}
+
+TEST(TomlReader, BadOverrideText) {
+  EXPECT_EQ(error_of([] { parse_override("learner.gamma"); }),
+            "<command line>: --set: expected key.path=value, got 'learner.gamma'");
+  EXPECT_EQ(error_of([] { parse_override(".x=1"); }), "<command line>: --set: bad key path '.x'");
+  EXPECT_EQ(error_of([] { parse_document("a = 1\n", "s.toml", {parse_override("a.b=1")}); }),
+            "<command line>: a: --set a.b: 'a' is an integer, not a table");
+}
+
+}  // namespace
+}  // namespace satsim::config

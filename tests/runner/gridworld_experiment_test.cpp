@@ -1,0 +1,80 @@
+#include "runner/gridworld_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include "config/scenario.h"
+#include "runner/gridworld_outputs.h"
+
+namespace satsim::runner {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
+
+config::GridScenario small(const std::vector<config::Override>& extra = {}) {
+  std::vector<config::Override> ov = {{"experiment.learners", "6"}, {"experiment.epochs", "600"}};
+  ov.insert(ov.end(), extra.begin(), extra.end());
+  return std::get<config::GridScenario>(config::load_scenario(kScenarios / "gridworld/figure1.toml", ov).spec);
+}
+
+TEST(GridExperiment, SameBytesOnOneAndTwoThreads) {
+  const auto s = small({{"learner.algorithms", "[\"satisficing\", \"softmax\", \"greedy\"]"}});
+  ExperimentOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = run_grid_experiment(s, one);
+  const auto b = run_grid_experiment(s, two);
+  EXPECT_EQ(curve_csv(a), curve_csv(b));
+  EXPECT_EQ(worlds_csv(a), worlds_csv(b));
+  const auto oa = gridworld_outputs(s, a), ob = gridworld_outputs(s, b);
+  EXPECT_EQ(oa.files().at("tables/satisficing.tables"), ob.files().at("tables/satisficing.tables"));
+}
+
+TEST(GridExperiment, DifferentSeedsGiveDifferentCurves) {
+  const auto a = run_grid_experiment(small(), {});
+  const auto b = run_grid_experiment(small({{"seed", "8"}}), {});
+  EXPECT_NE(curve_csv(a), curve_csv(b));
+}
+
+TEST(GridExperiment, CurveHasATestPointEveryHundredEpochs) {
+  const auto r = run_grid_experiment(small(), {});
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].curve.size(), 6u);
+  EXPECT_EQ(r[0].curve.front().epoch, 100);
+  EXPECT_EQ(r[0].curve.back().epoch, 600);
+  for (const auto& c : r[0].curve) {
+    EXPECT_GE(c.reached_fraction, 0.0);
+    EXPECT_LE(c.reached_fraction, 1.0);
+    EXPECT_GE(c.path_length_mean, 6.0);  // figure1 shortest path: 6 moves
+    EXPECT_GE(c.exploration_set_mean, 1.0);
+    EXPECT_LE(c.exploration_set_mean, 4.0);
+  }
+}
+
+TEST(GridExperiment, SatisficingLearnsTheFigure1WorldWithoutSlip) {
+  // rc = 1: no slip, so a learned satisficing policy walks a short path with no collision.
+  const auto r = run_grid_experiment(small({{"world.rc", "1.0"}, {"experiment.epochs", "2000"}}), {});
+  EXPECT_EQ(r[0].steady_reached_fraction, 1.0);
+  EXPECT_LT(r[0].steady_path_length, 12.0);
+  EXPECT_LT(r[0].steady_collisions, 0.5);
+}
+
+TEST(GridExperiment, TestTrialsCappedCountAsNotReached) {
+  // A test cap below the shortest path (6) can never reach the goal.
+  const auto r = run_grid_experiment(small({{"experiment.test_step_cap", "5"}}), {});
+  for (const auto& c : r[0].curve) {
+    EXPECT_EQ(c.reached_fraction, 0.0);
+    EXPECT_EQ(c.path_length_mean, 5.0);
+  }
+}
+
+TEST(GridExperiment, RandomWorldsAreDrawnFromTheSeed) {
+  auto s = std::get<config::GridScenario>(
+      config::load_scenario(kScenarios / "gridworld/random_worlds.toml", {{"world.random.worlds", "3"}}).spec);
+  const auto a = build_worlds(s), b = build_worlds(s);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0].map().cells, b[0].map().cells);
+  EXPECT_NE(a[0].map().cells, a[1].map().cells);
+}
+
+}  // namespace
+}  // namespace satsim::runner
