@@ -294,8 +294,9 @@ struct RoadWorld::Impl {
   }
 
   // Moves everything back by kRebaseStep_m once both cars are past it, keeping Bullet's
-  // float coordinates small (see README.md, "Float precision"). x - 256 is exact in float
-  // for x in [256, 2^23 * ulp] so no body moves relative to another.
+  // float coordinates small (see README.md, "Float precision"). x - 256 is exact in float for
+  // every x >= 256 (both are multiples of x's float spacing and the difference is smaller than
+  // x), so no body moves relative to another.
   void rebase_if_far() {
     const auto step = static_cast<btScalar>(kRebaseStep_m);
     for (const Car& c : cars)
