@@ -47,8 +47,11 @@ class SatisficingLearner {
   ActionMask strongly_satisficing(StateId s) const;
   ActionMask satisficing(StateId s) const;
 
+  // Mutable access (loading tables, tests) forgets the set cached for the next explore().
+  // Contract: call tables() again for edits made after an explore() or update(); do not
+  // edit through a reference kept from before them.
   const Tables& tables() const { return tables_; }
-  Tables& tables() {  // the caller may change any row: forget the cached set
+  Tables& tables() {
     cached_state_ = kNoState;
     return tables_;
   }

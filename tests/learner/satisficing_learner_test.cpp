@@ -101,3 +101,22 @@ TEST(SatisficingLearner, RejectsInvalidParamsAndSizes) {
 
 }  // namespace
 }  // namespace satsim::learner
+
+namespace satsim::learner {
+namespace {
+
+// Editing through tables() after an update must be seen by the next explore().
+TEST(SatisficingLearner, ExploreSeesEditsMadeThroughTables) {
+  SatisficingLearner learner(2, 4, LearnerParams{});
+  Rng rng(14);
+  learner.update(0, 1, 0.0, 1, false, rng);  // computes (and keeps) the set of state 1: all four
+  Tables& tables = learner.tables();         // now make state 1 the Figure 1 cell: only a0
+  for (ActionId a = 0; a < 4; ++a) {
+    tables.g(1, a) = a == 0 ? 3.5 : 0.125;
+    tables.l(1, a) = a == 0 ? 0.25 : 1.5;
+  }
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(learner.explore(1, rng), 0u);
+}
+
+}  // namespace
+}  // namespace satsim::learner
