@@ -3,6 +3,7 @@
 // scenarios/paper/ with the varied keys applied as overrides, so each configuration
 // here can be rerun alone with `satsim run FILE --set ...`.
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -31,8 +32,11 @@ using learner::Algorithm;
 using runner::AlgorithmResult;
 
 // Default scale: finishes within 20 minutes on 2 cores (see README, "Reproducing the paper").
-constexpr int kDefaultLearners42 = 100;
-constexpr int kDefaultLearners43 = 10;  // per world; 10 worlds a density
+// `learners` is per configuration: all in the one world of Section 4.2, spread over the
+// ten worlds of a density in Section 4.3 (at least one a world), so --learners 1000 is
+// the paper's scale in both.
+constexpr int kDefaultLearners = 10;
+constexpr int kWorldsPerDensity = 10;
 constexpr int kDefaultEpochs = 20000;
 
 constexpr std::array<double, 3> kRc42 = {0.6, 0.9, 0.99};
@@ -103,8 +107,8 @@ bool plot(const std::filesystem::path& dir, const std::string& name, const std::
 
 int bench_paper_command(const BenchPaperOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const int k42 = o.learners > 0 ? o.learners : kDefaultLearners42;
-  const int k43 = o.learners > 0 ? o.learners : kDefaultLearners43;
+  const int k42 = o.learners > 0 ? o.learners : kDefaultLearners;
+  const int k43 = std::max(1, k42 / kWorldsPerDensity);
   const int epochs = o.epochs > 0 ? o.epochs : kDefaultEpochs;
   const std::filesystem::path out = o.out_dir;
   const std::string dir = scenario_dir();
@@ -172,6 +176,18 @@ int bench_paper_command(const BenchPaperOptions& o) {
           }
           md << " |\n";
         }
+        md << "\nLearning epochs stopped by the learning step cap (the paper runs each epoch to the goal; a cap keeps a "
+              "learner stuck in a safe zone from running forever):\n\n| algorithm | rc 0.6 | rc 0.9 | rc 0.99 |\n"
+              "|---|---|---|---|\n";
+        for (const auto& row : kPaper42) {
+          md << "| " << row.algorithm;
+          for (double rc : kRc42) {
+            const auto* res = find(by_rc[rc], *learner::parse_algorithm(row.algorithm));
+            const double epochs_all = static_cast<double>(k42) * epochs;
+            md << " | " << num(100.0 * static_cast<double>(res->capped_epochs) / epochs_all) << " %";
+          }
+          md << " |\n";
+        }
         md << "\nFigure 4 (collisions per test trial against epoch, rc = 0.99): `fig4_collisions_rc0.99.png`, data "
               "in `section4_2_curves.csv`.\n\n";
       }
@@ -206,6 +222,7 @@ int bench_paper_command(const BenchPaperOptions& o) {
           ov.push_back({"world.rc", num(rc, 6)});
           ov.push_back({"world.random.obstacles", std::to_string(n)});
           ov.push_back({"experiment.learners", std::to_string(k43)});
+          ov.push_back({"world.random.worlds", std::to_string(kWorldsPerDensity)});
           ov.push_back({"experiment.convergence_tolerance", num(config::paper_convergence_tolerance(rc), 6)});
           auto results = r.run(dir + "/paper/section4_3.toml", ov);
           for (const auto& a : results) {

@@ -14,3 +14,8 @@ target_link_libraries(sumo_trace PRIVATE satsim_car satsim_warnings)
 # sim_bench: simulated seconds per wall second of one car pair (owner: sim/car WORLD).
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE satsim_car benchmark::benchmark satsim_warnings)
+
+# gridworld_bench: env steps per second of each algorithm training in the corridor world (owner: runner).
+add_executable(gridworld_bench gridworld_bench.cpp)
+target_link_libraries(gridworld_bench PRIVATE satsim_runner benchmark::benchmark satsim_warnings)
+target_compile_definitions(gridworld_bench PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
