@@ -23,6 +23,7 @@
 //   satisficing action with the largest mu_A, ties to the smaller mu_R, then the lowest
 //   index (so the choice is itself non-dominated).
 
+#include <bit>
 #include <cassert>
 #include <span>
 

@@ -1,5 +1,6 @@
 #include "learner/table_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <initializer_list>
 #include <cmath>
@@ -145,8 +146,11 @@ void append_rows(std::string& out, char name, std::uint32_t num_states, std::uin
   }
 }
 
-void read_rows(Reader& in, char name, std::uint32_t num_states, std::uint32_t num_actions, bool non_negative,
-               std::span<double> values) {
+// Reads num_states rows into a vector that grows with the rows actually present, so a
+// file declaring absurdly many states fails at its end instead of allocating up front.
+std::vector<double> read_rows(Reader& in, char name, std::uint32_t num_states, std::uint32_t num_actions,
+                              bool non_negative) {
+  std::vector<double> values;
   const std::string key(1, name);
   for (std::uint32_t s = 0; s < num_states; ++s) {
     const std::string expected = cat({"row '", key, " ", std::to_string(s), "'"});
@@ -162,9 +166,10 @@ void read_rows(Reader& in, char name, std::uint32_t num_states, std::uint32_t nu
       const Token& t = tokens[a + 2u];
       const double v = in.number(t, key);
       if (non_negative && v < 0.0) in.fail(line, t.column, key, cat({"value must be >= 0, found ", in_quotes(t.text)}));
-      values[static_cast<std::size_t>(s) * num_actions + a] = v;
+      values.push_back(v);
     }
   }
+  return values;
 }
 
 }  // namespace
@@ -248,14 +253,22 @@ TableFile parse_tables(std::string_view text, const std::string& file_name) {
 
   const auto ns = static_cast<std::uint32_t>(num_states);
   const auto na = static_cast<std::uint32_t>(num_actions);
-  file.tables = Tables(ns, na, table_kind(h.algorithm), 0.0);
-  if (file.tables.kind() == TableKind::GainLoss) {
-    read_rows(in, 'G', ns, na, true, file.tables.g_values());
-    read_rows(in, 'L', ns, na, true, file.tables.l_values());
+  const TableKind kind = table_kind(h.algorithm);
+  std::vector<double> first, second;
+  if (kind == TableKind::GainLoss) {
+    first = read_rows(in, 'G', ns, na, true);
+    second = read_rows(in, 'L', ns, na, true);
   } else {
-    read_rows(in, 'Q', ns, na, false, file.tables.q_values());
+    first = read_rows(in, 'Q', ns, na, false);
   }
   in.expect_end();
+  file.tables = Tables(ns, na, kind, 0.0);
+  if (kind == TableKind::GainLoss) {
+    std::copy(first.begin(), first.end(), file.tables.g_values().begin());
+    std::copy(second.begin(), second.end(), file.tables.l_values().begin());
+  } else {
+    std::copy(first.begin(), first.end(), file.tables.q_values().begin());
+  }
   return file;
 }
 

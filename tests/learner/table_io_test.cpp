@@ -157,6 +157,22 @@ TEST(TableFormat, BadRowsNameFileLineAndProblem) {
   EXPECT_EQ(parse_error(edited("L 1 0.125 4 0\n", "")), "bad.tables:21: L: expected row 'L 1', found end of file");
   EXPECT_EQ(parse_error(small_text() + "extra\n"), "bad.tables:22:1: unexpected text after the last row");
   EXPECT_EQ(parse_error(small_text() + "\n\n"), "no error");  // trailing blank lines are fine
+  // A huge declared size fails at the end of the rows present, without allocating for it.
+  EXPECT_EQ(parse_error(edited("states 2", "states 4000000000")),
+            "bad.tables:20:1: G: expected row 'G 2'");
+}
+
+TEST(TableFormat, SavingLeavesNoTemporaryFile) {
+  const fs::path dir = fs::temp_directory_path() / ("learner_table_io_dir_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  save_tables(dir / "t.tables", small_file().header, small_file().tables);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename(), "t.tables");
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
 }
 
 TEST(TableFormat, MissingFileIsAnInputError) {
