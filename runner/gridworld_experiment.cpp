@@ -18,6 +18,8 @@
 namespace satsim::runner {
 namespace {
 
+constexpr std::uint64_t kSetSampleEvery = 16;  // a power of two
+
 // Learning and testing of one learner; templated so the step has no virtual call.
 template <class Learner>
 LearnerTrace train_and_test(Learner& agent, const grid::GridWorld& world, const config::GridExperimentParams& x,
@@ -44,8 +46,12 @@ LearnerTrace train_and_test(Learner& agent, const grid::GridWorld& world, const 
         break;
       }
       const auto a = agent.explore(s, learn_rng);
-      set_sum += agent.exploration_set_size(s);
-      ++set_steps;
+      // The exploration set is measured on every 16th learning step, a systematic
+      // sample: computing it costs as much as a softmax step itself.
+      if ((t.env_steps & (kSetSampleEvery - 1)) == 0) {
+        set_sum += agent.exploration_set_size(s);
+        ++set_steps;
+      }
       const grid::GridStep r = world.step(s, a, learn_rng);
       agent.update(s, a, r.reward, r.next, r.terminal, learn_rng);
       ++t.env_steps;

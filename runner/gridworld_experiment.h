@@ -25,7 +25,8 @@ struct LearnerTrace {
   std::vector<double> path_length;      // steps of the test trial (the cap when it did not reach the goal)
   std::vector<double> collisions;       // collisions in the test trial
   std::vector<double> reached;          // 1 when the test trial reached the goal, else 0
-  std::vector<double> exploration_set;  // mean exploration-set size over the steps since the previous test
+  std::vector<double> exploration_set;  // mean exploration-set size over the learning steps since the
+                                        // previous test (sampled: every 16th step)
   std::uint64_t env_steps = 0;          // learning and test steps
   std::uint64_t capped_epochs = 0;      // learning epochs stopped by learning_step_cap
 };
