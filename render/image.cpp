@@ -60,16 +60,4 @@ Image resize_area(const Image& src, int width_px, int height_px) {
   return dst;
 }
 
-void blit(const Image& src, Image& dst, int x, int y) {
-  for (int sy = 0; sy < src.height_px; ++sy) {
-    const int dy = y + sy;
-    if (dy < 0 || dy >= dst.height_px) continue;
-    for (int sx = 0; sx < src.width_px; ++sx) {
-      const int dx = x + sx;
-      if (dx < 0 || dx >= dst.width_px) continue;
-      dst.set(dx, dy, src.at(sx, sy));
-    }
-  }
-}
-
 }  // namespace satsim::render

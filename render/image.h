@@ -31,7 +31,4 @@ struct Image {
 // Area-averaged resize (integer arithmetic, so deterministic). Used for thumbnails.
 Image resize_area(const Image& src, int width_px, int height_px);
 
-// Copies `src` into `dst` with its top-left corner at (x, y); clipped to `dst`.
-void blit(const Image& src, Image& dst, int x, int y);
-
 }  // namespace satsim::render

@@ -79,17 +79,17 @@ struct OverlayVertex {
   float color[4];
 };
 
-// A run of overlay triangles sharing one texture: a glyph atlas or a picture.
-struct OverlayRun {
-  const void* atlas_key = nullptr;  // AtlasEntry* when drawing from an atlas
-  int picture = -1;                 // index into pictures when drawing a picture
-  std::size_t first = 0;
-  std::size_t count = 0;
-};
-
 struct AtlasEntry {
   GlyphAtlas glyphs;
-  GLuint texture = 0;
+  GLuint texture = 0;  // uploaded on first use
+};
+
+// A run of overlay triangles sharing one texture: a glyph atlas or a picture.
+struct OverlayRun {
+  AtlasEntry* atlas = nullptr;  // set when drawing from an atlas
+  int picture = -1;             // index into pictures when drawing a picture
+  std::size_t first = 0;
+  std::size_t count = 0;
 };
 
 float unorm(std::uint8_t v) { return static_cast<float>(v) / 255.0f; }
@@ -183,8 +183,8 @@ struct Renderer::Impl {
   }
 
   // Overlay triangles go to the current run when it samples the same texture.
-  void push_overlay(const AtlasEntry* entry, int picture, const OverlayVertex* v, std::size_t n) {
-    if (runs.empty() || runs.back().atlas_key != entry || runs.back().picture != picture) {
+  void push_overlay(AtlasEntry* entry, int picture, const OverlayVertex* v, std::size_t n) {
+    if (runs.empty() || runs.back().atlas != entry || runs.back().picture != picture) {
       runs.push_back({entry, picture, overlay.size(), 0});
     }
     overlay.insert(overlay.end(), v, v + n);
@@ -193,9 +193,9 @@ struct Renderer::Impl {
 
   // Untextured shapes sample the solid block of whichever atlas the last run used.
   void push_solid(const Vec2* corners, std::size_t n, Rgba8 c) {
-    const AtlasEntry* entry = nullptr;
-    if (!runs.empty() && runs.back().atlas_key != nullptr) {
-      entry = static_cast<const AtlasEntry*>(runs.back().atlas_key);
+    AtlasEntry* entry = nullptr;
+    if (!runs.empty() && runs.back().atlas != nullptr) {
+      entry = runs.back().atlas;
     } else {
       entry = &atlas(FontFace::sans, 14);
     }
@@ -270,9 +270,8 @@ struct Renderer::Impl {
         glBindTexture(GL_TEXTURE_2D, tex);
         glUniform1i(u_rgba, 1);
       } else {
-        auto* entry = const_cast<AtlasEntry*>(static_cast<const AtlasEntry*>(run.atlas_key));
-        upload_atlas(*entry);
-        glBindTexture(GL_TEXTURE_2D, entry->texture);
+        upload_atlas(*run.atlas);
+        glBindTexture(GL_TEXTURE_2D, run.atlas->texture);
         glUniform1i(u_rgba, 0);
       }
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run.first), static_cast<GLsizei>(run.count));

@@ -57,7 +57,8 @@ struct Frame {
   double t0, t1, lo, hi;
   float px(double t) const { return x + static_cast<float>((t - t0) / (t1 - t0)) * w; }
   float py(double v) const {
-    const double c = std::clamp(v, lo, hi);
+    // Off-scale values (an infinite 1/TTC at zero gap, a NaN) sit on the panel's edge.
+    const double c = std::isnan(v) ? lo : std::clamp(v, lo, hi);
     return y + h - static_cast<float>((c - lo) / (hi - lo)) * h;
   }
 };

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/render/golden.h"
 #include "tests/render/test_scenes.h"
 
@@ -32,6 +34,24 @@ TEST(TimeSeries, CollisionIsMarkedAtItsTime) {
   const int y = 8 + opt.panel_height_px / 2;
   EXPECT_EQ(im.at(x, y), (Rgba8{150, 0, 140, 255}));
   EXPECT_NE(im.at(78 + 150, y), (Rgba8{150, 0, 140, 255}));
+}
+
+}  // namespace
+}  // namespace satsim::render
+
+namespace satsim::render {
+namespace {
+
+TEST(TimeSeries, NonFiniteValuesDoNotBreakTheStrip) {
+  auto recs = test::synthetic_episode();
+  recs[50].inverse_ttc_per_s = std::numeric_limits<double>::infinity();
+  recs[51].headway_s = std::numeric_limits<double>::quiet_NaN();
+  TimeSeriesOptions opt;
+  opt.width_px = 400;
+  Renderer r(16, 16);
+  const Image im = render_time_series(r, recs, opt);
+  EXPECT_EQ(im.width_px, 400);
+  EXPECT_EQ(im.at(0, 0), (Rgba8{250, 250, 250, 255}));
 }
 
 }  // namespace
