@@ -18,8 +18,8 @@ GreedySplit split_greedy(std::span<const double> values) {
   GreedySplit g;
   g.v_max = values[0];
   for (double v : values) g.v_max = std::max(g.v_max, v);
-  for (std::size_t a = 0; a < values.size(); ++a)
-    if (values[a] == g.v_max) g.greedy |= ActionMask{1} << a;
+  for (std::size_t a = 0; a < values.size(); ++a)  // branch-free: ties are data-dependent
+    g.greedy |= static_cast<ActionMask>(values[a] == g.v_max) << a;
   g.m = set_size(g.greedy);
   return g;
 }

@@ -34,8 +34,8 @@ ActionMask QLearner::greedy_actions(StateId s) const {
   const auto row = tables_.q_row(s);
   const double best = *std::max_element(row.begin(), row.end());
   ActionMask mask = 0;
-  for (std::size_t a = 0; a < row.size(); ++a)
-    if (row[a] == best) mask |= ActionMask{1} << a;
+  for (std::size_t a = 0; a < row.size(); ++a)  // branch-free: ties are data-dependent
+    mask |= static_cast<ActionMask>(row[a] == best) << a;
   return mask;
 }
 
