@@ -40,6 +40,12 @@ ActionId SatisficingLearner::explore(StateId s, Rng& rng) {
 
 ActionId SatisficingLearner::test_action(StateId s, Rng& rng) const { return pick(strongly_satisficing(s), rng); }
 
+ActionId SatisficingLearner::preferred_action(StateId s, ActionId preferred) const {
+  const ActionValues muA = mu_A(s), muR = mu_R(s);
+  const std::size_t n = num_actions();
+  return preferred_or_most_acceptable({muA.data(), n}, {muR.data(), n}, params_.caution_q, preferred);
+}
+
 ActionValues SatisficingLearner::behaviour_probabilities(StateId s) const {
   const ActionMask ss = strongly_satisficing(s);
   const double share = 1.0 / static_cast<double>(set_size(ss));

@@ -37,6 +37,9 @@ class SatisficingLearner {
   // Test trials (Section 4): uniform over the strongly satisficing set.
   ActionId test_action(StateId s, Rng& rng) const;
 
+  // The Section 5.2 deterministic policy at s (see preferred_or_most_acceptable).
+  ActionId preferred_action(StateId s, ActionId preferred) const;
+
   // |strongly satisficing set of s|.
   std::uint32_t exploration_set_size(StateId s) const { return set_size(strongly_satisficing(s)); }
   ActionValues behaviour_probabilities(StateId s) const;

@@ -92,6 +92,14 @@ TEST(SatisficingLearner, ExploreMatchesAFreshComputationOfTheSet) {
   }
 }
 
+TEST(SatisficingLearner, PreferredActionFollowsSection52) {
+  SatisficingLearner learner(1, 4, LearnerParams{});
+  EXPECT_EQ(learner.preferred_action(0, 2), 2u);  // all equal: everything strongly satisficing
+  set_row(learner.tables(), 0, {2, 1, 1, 0}, {1, 1, 2, 0});  // strongly satisficing {a0, a3}
+  EXPECT_EQ(learner.preferred_action(0, 3), 3u);
+  EXPECT_EQ(learner.preferred_action(0, 2), 0u);  // a2 not satisficing: most acceptable a0
+}
+
 TEST(SatisficingLearner, RejectsInvalidParamsAndSizes) {
   LearnerParams bad;
   bad.gamma = -0.1;
