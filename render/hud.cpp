@@ -136,9 +136,12 @@ void draw_hud(Renderer& r, const car::StepRecord& rec, const SceneOptions& opt) 
   if (rec.eyes_on_road == 0) {
     banner(r, l, l.eyes_box, kHudEyesOff, "EYES OFF ROAD", kBlack);
   } else {
-    const float w = static_cast<float>(r.text_width("eyes on road", l.font_px));
-    r.text(static_cast<float>(l.eyes_box.x + l.eyes_box.w) - w, static_cast<float>(l.eyes_box.y + l.font_px + 2),
-           "eyes on road", l.font_px, kTextDim);
+    // Attention on the road is the normal case: a quiet label, not a banner.
+    const int w = r.text_width("eyes on road", l.font_px) + l.font_px;
+    const PixelRect quiet{l.eyes_box.x + l.eyes_box.w - w, l.eyes_box.y, w, l.font_px + l.font_px / 2 + 4};
+    fill(r, quiet, kPanel);
+    r.text(static_cast<float>(quiet.x + l.font_px / 2), static_cast<float>(quiet.y + l.font_px + 1), "eyes on road",
+           l.font_px, kTextDim);
   }
   if (danger) banner(r, l, l.danger_box, kHudDanger, "IMMINENT DANGER", {255, 255, 255});
   if (rec.collision != 0) banner(r, l, l.collision_box, kHudCollision, "COLLISION", {255, 255, 255});
