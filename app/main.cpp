@@ -2,12 +2,38 @@
 // only wires flags to them (CLI11 is slow to compile, so it stays in one .cpp).
 
 #include <cstdio>
+#include <filesystem>
+#include <string>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
 #include "satsim/version.h"
+
+namespace {
+
+std::string absolute_path(const std::string& p) {
+  return std::filesystem::absolute(std::filesystem::path(p)).lexically_normal().string();
+}
+
+// A TOML basic string of `text` (quotes, backslashes and control characters escaped).
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace satsim::app;
@@ -16,6 +42,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions run;
+  std::string run_policy, run_phase;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario headless and write its outputs");
   run_cmd->add_option("file", run.file, "Scenario file (TOML)")->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: out/<scenario name>)");
@@ -24,6 +51,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "Root seed, overriding the scenario's `seed`");
   run_cmd->add_option("--set", run.overrides, "Override a key: --set learner.gamma=0.99 (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+  run_cmd->add_option("--policy", run_policy,
+                      "car_following: test this saved table file instead of training (phases.policy)");
+  run_cmd->add_option("--phase", run_phase, "car_following: train, test or all (phases.run)")
+      ->check(CLI::IsMember({"train", "test", "all"}));
 
   std::vector<std::string> validate_files, validate_overrides;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check scenario files without running them");
@@ -59,7 +90,13 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  if (run_cmd->parsed()) return run_command(run);
+  if (run_cmd->parsed()) {
+    // --policy and --phase are the car-following keys phases.policy and phases.run, so the
+    // effective scenario of the run records them and repeats it when run alone.
+    if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + toml_string(absolute_path(run_policy)));
+    if (!run_phase.empty()) run.overrides.push_back("phases.run=" + run_phase);
+    return run_command(run);
+  }
   if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
   if (paper_cmd->parsed()) return bench_paper_command(paper);
   return kExitBadInput;

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include "app/commands.h"
 #include "config/scenario.h"
 #include "core/input_error.h"
+#include "runner/following_experiment.h"
+#include "runner/following_outputs.h"
 #include "runner/gridworld_experiment.h"
 #include "runner/gridworld_outputs.h"
 
@@ -42,6 +45,61 @@ std::function<void(std::size_t, std::size_t)> progress_line(bool quiet) {
   };
 }
 
+std::function<void(std::size_t, std::size_t)> subject_progress(bool quiet) {
+  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
+  return [](std::size_t done, std::size_t total) {
+    std::fprintf(stderr, "\r  %zu/%zu subjects tested   ", done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+}
+
+void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir) {
+  runner::ExperimentOptions eo;
+  eo.threads = resolve_threads(options.threads);
+  eo.progress = progress_line(options.quiet);
+  const auto results = runner::run_grid_experiment(grid, eo);
+  runner::gridworld_outputs(grid, results).write_to(out_dir);
+  for (const auto& r : results)
+    std::printf("%-18s steady path %.1f  collisions %.3f  reached %.2f  convergence epoch %s  (%.1f s)\n",
+                std::string(learner::algorithm_name(r.algorithm)).c_str(), r.steady_path_length,
+                r.steady_collisions, r.steady_reached_fraction,
+                r.worlds_converged > 0 ? std::to_string(static_cast<long>(r.convergence_epoch_mean)).c_str()
+                                       : "never",
+                r.wall_seconds);
+}
+
+void run_following(const config::FollowingScenario& s, const RunOptions& options,
+                   const std::filesystem::path& out_dir) {
+  runner::FollowingOptions fo;
+  fo.threads = resolve_threads(options.threads);
+  fo.progress = subject_progress(options.quiet);
+  const runner::FollowingResult r = runner::run_following(s, fo);
+  runner::following_outputs(s, r).write_to(out_dir);
+  if (r.training)
+    std::printf("trained %.0f s on driver 0: %llu decisions, %llu collisions, policy applies force in %zu of 81 "
+                "states\n",
+                r.training->metrics.duration_s, static_cast<unsigned long long>(r.training->decisions),
+                static_cast<unsigned long long>(r.training->metrics.collisions),
+                static_cast<std::size_t>(std::count_if(r.policy.begin(), r.policy.end(), [](int a) { return a != 0; })));
+  if (!r.subjects.empty()) {
+    double hd = 0, pd = 0, hn = 0, pn = 0;
+    int better = 0;
+    for (const auto& sr : r.subjects) {
+      hd += static_cast<double>(sr.haptic.danger_steps);
+      pd += static_cast<double>(sr.passive.danger_steps);
+      hn += static_cast<double>(sr.haptic.steps);
+      pn += static_cast<double>(sr.passive.steps);
+      better += sr.haptic.danger_fraction < sr.passive.danger_fraction ? 1 : 0;
+    }
+    const double h = hn > 0 ? hd / hn : 0, p = pn > 0 ? pd / pn : 0;
+    std::printf("imminent danger (headway < %.2g s): haptic %.4f, passive %.4f, reduction %.1f %% "
+                "(Wilcoxon p = %.3g), %d of %zu subjects better\n",
+                s.danger_headway_s, h, p, p > 0 ? 100.0 * (1.0 - h / p) : 0.0, r.wilcoxon.p_two_sided, better,
+                r.subjects.size());
+  }
+  std::printf("wall %.1f s\n", r.wall_seconds);
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -56,19 +114,10 @@ int run_command(const RunOptions& options) {
       options.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(options.file).stem()
                               : std::filesystem::path(options.out_dir);
   try {
-    const auto& grid = std::get<config::GridScenario>(loaded.spec);
-    runner::ExperimentOptions eo;
-    eo.threads = resolve_threads(options.threads);
-    eo.progress = progress_line(options.quiet);
-    const auto results = runner::run_grid_experiment(grid, eo);
-    runner::gridworld_outputs(grid, results).write_to(out_dir);
-    for (const auto& r : results)
-      std::printf("%-18s steady path %.1f  collisions %.3f  reached %.2f  convergence epoch %s  (%.1f s)\n",
-                  std::string(learner::algorithm_name(r.algorithm)).c_str(), r.steady_path_length,
-                  r.steady_collisions, r.steady_reached_fraction,
-                  r.worlds_converged > 0 ? std::to_string(static_cast<long>(r.convergence_epoch_mean)).c_str()
-                                         : "never",
-                  r.wall_seconds);
+    if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
+      run_grid(*grid, options, out_dir);
+    else
+      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir);
     std::printf("wrote %s\n", out_dir.string().c_str());
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
@@ -85,8 +134,10 @@ int validate_command(const std::vector<std::string>& files, const std::vector<st
   for (const auto& f : files) {
     try {
       const auto loaded = config::load_scenario(f, parse_overrides(overrides, std::nullopt));
-      const auto& grid = std::get<config::GridScenario>(loaded.spec);
-      (void)runner::build_worlds(grid);  // random worlds must be drawable too
+      if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
+        (void)runner::build_worlds(*grid);  // random worlds must be drawable too
+      else
+        (void)runner::following_population(std::get<config::FollowingScenario>(loaded.spec));
       std::printf("%s: ok\n", f.c_str());
     } catch (const InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());

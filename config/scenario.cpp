@@ -10,11 +10,10 @@ LoadedScenario load_scenario_text(std::string_view text, const std::string& file
                                   const std::filesystem::path& base_dir, const std::vector<Override>& overrides) {
   const Document doc = parse_document(text, file_name, overrides);
   Section root = root_section(doc);
-  if (!root.has("mode")) root.fail_here("mode: is required (\"gridworld\")");
-  const std::string mode = root.choice("mode", "", {"gridworld"});
-  LoadedScenario out{file_name, read_grid_scenario(doc, base_dir)};
-  (void)mode;
-  return out;
+  if (!root.has("mode")) root.fail_here("mode: is required (\"gridworld\" or \"car_following\")");
+  const std::string mode = root.choice("mode", "", {"gridworld", "car_following"});
+  if (mode == "car_following") return LoadedScenario{file_name, read_following_scenario(doc, base_dir)};
+  return LoadedScenario{file_name, read_grid_scenario(doc, base_dir)};
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
@@ -24,7 +23,10 @@ LoadedScenario load_scenario(const std::filesystem::path& file, const std::vecto
 
 std::string effective_scenario_toml(const ScenarioSpec& spec) {
   std::ostringstream ss;
-  std::visit([&](const auto& s) { ss << grid_scenario_to_toml(s) << "\n"; }, spec);
+  if (const auto* grid = std::get_if<GridScenario>(&spec))
+    ss << grid_scenario_to_toml(*grid) << "\n";
+  else
+    ss << following_scenario_to_toml(std::get<FollowingScenario>(spec)) << "\n";
   return ss.str();
 }
 

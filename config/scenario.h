@@ -8,12 +8,14 @@
 #include <variant>
 #include <vector>
 
+#include "config/following_scenario.h"
 #include "config/gridworld_scenario.h"
 #include "config/toml_reader.h"
 
 namespace satsim::config {
 
-using ScenarioSpec = std::variant<GridScenario>;
+// One alternative per `mode`: "gridworld" (Section 4) and "car_following" (Section 5).
+using ScenarioSpec = std::variant<GridScenario, FollowingScenario>;
 
 struct LoadedScenario {
   std::string file;

@@ -1,4 +1,6 @@
 # runner: where learner/ meets sim/ — experiments, their statistics and their output files.
-add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experiment.cpp gridworld_outputs.cpp)
-target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld Threads::Threads
+add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experiment.cpp gridworld_outputs.cpp
+  wilcoxon.cpp following_metrics.cpp following_segment.cpp following_training.cpp following_experiment.cpp
+  following_outputs.cpp)
+target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld satsim_car Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)

@@ -1,0 +1,624 @@
+#include "config/following_scenario.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+
+namespace satsim::config {
+namespace {
+
+// Runs a model struct's own check (std::invalid_argument naming the field) and reports
+// it at the table that set the values.
+template <class F>
+void model_check(const Section& sec, F&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    sec.fail_here(e.what());
+  }
+}
+
+car::UniformRange range_pair(Section& sec, std::string_view key, car::UniformRange fallback, Range range) {
+  const std::vector<double> v = sec.number_list(key, {fallback.lo, fallback.hi}, range);
+  if (v.size() != 2) sec.fail(key, "must be [lo, hi], got " + std::to_string(v.size()) + " numbers");
+  if (v[0] > v[1]) sec.fail(key, "lo must not exceed hi");
+  return {v[0], v[1]};
+}
+
+template <std::size_t N>
+std::array<double, N> fixed_list(Section& sec, std::string_view key, const std::array<double, N>& fallback,
+                                 Range range, bool strictly_increasing) {
+  const std::vector<double> v = sec.number_list(key, {fallback.begin(), fallback.end()}, range);
+  if (v.size() != N) sec.fail(key, "must have " + std::to_string(N) + " numbers, got " + std::to_string(v.size()));
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
+  for (std::size_t i = 1; strictly_increasing && i < N; ++i)
+    if (!(out[i] > out[i - 1])) sec.fail(key, "must be strictly increasing");
+  return out;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& base_dir, const std::string& p) {
+  std::filesystem::path path(p);
+  if (path.is_relative()) path = base_dir / path;
+  return std::filesystem::absolute(path).lexically_normal();
+}
+
+void read_simulation(Section& root, FollowingScenario& s) {
+  auto sec = root.section("simulation");
+  if (!sec) return;
+  if (sec->has("dt_s") && sec->has("physics_hz")) sec->fail("physics_hz", "give dt_s or physics_hz, not both");
+  if (sec->has("physics_hz"))
+    s.world.dt_s = 1.0 / static_cast<double>(sec->integer("physics_hz", 120, 20, 10000));
+  else
+    s.world.dt_s = sec->number("dt_s", s.world.dt_s, open_closed(0.0, 0.05));
+  s.phases.train_duration_s = sec->number("train_duration_s", s.phases.train_duration_s, above(0.0));
+  s.phases.test_duration_s = sec->number("test_duration_s", s.phases.test_duration_s, above(0.0));
+  sec->finish();
+}
+
+void read_road(Section& root, FollowingScenario& s) {
+  auto sec = root.section("road");
+  if (!sec) return;
+  car::WorldParams& w = s.world;
+  w.initial_gap_m = sec->number("initial_gap_m", w.initial_gap_m, open_closed(0.0, 500.0));
+  w.initial_speed_mps = sec->number("initial_speed_mps", w.initial_speed_mps, closed(0.0, 60.0));
+  const std::string c = sec->choice("on_collision", car::to_string(w.on_collision), {"end_episode", "reset_gap"});
+  w.on_collision = *car::parse_collision_response(c);
+  w.reset_gap_m = sec->number("reset_gap_m", w.reset_gap_m, open_closed(0.0, 500.0));
+  model_check(*sec, [&] { car::validate(w, "road."); });
+  sec->finish();
+}
+
+void read_vehicle(Section& vehicles, const char* name, car::VehicleParams& v) {
+  auto sec = vehicles.section(name);
+  if (!sec) return;
+  v.mass_kg = sec->number("mass_kg", v.mass_kg, closed(100.0, 50000.0));
+  v.drag_coefficient = sec->number("drag_coefficient", v.drag_coefficient, closed(0.0, 2.0));
+  v.frontal_area_m2 = sec->number("frontal_area_m2", v.frontal_area_m2, closed(0.1, 20.0));
+  v.rolling_resistance = sec->number("rolling_resistance", v.rolling_resistance, closed(0.0, 0.1));
+  v.length_m = sec->number("length_m", v.length_m, closed(1.0, 20.0));
+  v.tyre_friction = sec->number("tyre_friction", v.tyre_friction, closed(0.1, 2.0));
+  model_check(*sec, [&] { car::validate(v, sec->path() + "."); });
+  sec->finish();
+}
+
+void read_vehicles(Section& root, FollowingScenario& s) {
+  auto sec = root.section("vehicles");
+  if (!sec) return;
+  read_vehicle(*sec, "lead", s.lead_vehicle);
+  read_vehicle(*sec, "ego", s.ego_vehicle);
+  sec->finish();
+}
+
+std::vector<car::SpeedKnot> knots_from(Section& sec, const std::filesystem::path& base_dir) {
+  if (sec.has("trace_file") && sec.has("times_s")) sec.fail("times_s", "give trace_file or times_s, not both");
+  if (sec.has("trace_file")) {
+    const std::filesystem::path p = resolve(base_dir, sec.text("trace_file", ""));
+    try {
+      return car::LeadProfile::recorded_trace(p).knots();
+    } catch (const InputError& e) {
+      if (e.where().line > 0) throw;
+      sec.fail("trace_file", "cannot read lead trace " + p.string());
+    }
+  }
+  const std::vector<double> t = sec.number_list("times_s", {}, at_least(0.0));
+  const std::vector<double> v = sec.number_list("speeds_mps", {}, closed(0.0, 60.0));
+  if (t.empty()) sec.fail("times_s", "profile \"schedule\" needs times_s and speeds_mps (or trace_file)");
+  if (t.size() != v.size()) sec.fail("speeds_mps", "must have as many values as times_s");
+  std::vector<car::SpeedKnot> knots;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i > 0 && !(t[i] > t[i - 1])) sec.fail("times_s", "must be strictly increasing");
+    knots.push_back({t[i], v[i]});
+  }
+  return knots;
+}
+
+void read_lead(Section& root, FollowingScenario& s, const std::filesystem::path& base_dir) {
+  auto sec = root.section("lead");
+  if (!sec) return;
+  LeadSpec& l = s.lead;
+  const std::string kind = sec->choice("profile", "random_braking",
+                                       {"constant", "random_braking", "sinusoid", "stop_and_go", "schedule"});
+  l.kind = kind == "constant"     ? LeadSpec::Kind::Constant
+           : kind == "sinusoid"   ? LeadSpec::Kind::Sinusoid
+           : kind == "stop_and_go" ? LeadSpec::Kind::StopAndGo
+           : kind == "schedule"   ? LeadSpec::Kind::Schedule
+                                  : LeadSpec::Kind::RandomBraking;
+  l.constant_speed_mps = sec->number("speed_mps", l.constant_speed_mps, closed(0.0, 60.0));
+  if (l.kind == LeadSpec::Kind::Schedule) l.schedule = knots_from(*sec, base_dir);
+  if (auto r = sec->section("random_braking")) {
+    car::RandomBrakingParams& p = l.random_braking;
+    p.cruise_speed_mps = r->number("cruise_speed_mps", p.cruise_speed_mps, closed(0.0, 60.0));
+    p.interval_min_s = r->number("interval_min_s", p.interval_min_s, above(0.0));
+    p.interval_max_s = r->number("interval_max_s", p.interval_max_s, above(0.0));
+    p.decel_min_mps2 = r->number("decel_min_mps2", p.decel_min_mps2, above(0.0));
+    p.decel_max_mps2 = r->number("decel_max_mps2", p.decel_max_mps2, open_closed(0.0, 12.0));
+    p.duration_min_s = r->number("duration_min_s", p.duration_min_s, above(0.0));
+    p.duration_max_s = r->number("duration_max_s", p.duration_max_s, above(0.0));
+    p.recovery_accel_mps2 = r->number("recovery_accel_mps2", p.recovery_accel_mps2, open_closed(0.0, 10.0));
+    p.horizon_s = r->number("horizon_s", p.horizon_s, above(0.0));
+    if (p.interval_min_s > p.interval_max_s) r->fail("interval_max_s", "must be >= interval_min_s");
+    if (p.decel_min_mps2 > p.decel_max_mps2) r->fail("decel_max_mps2", "must be >= decel_min_mps2");
+    if (p.duration_min_s > p.duration_max_s) r->fail("duration_max_s", "must be >= duration_min_s");
+    model_check(*r, [&] { car::validate(p); });
+    r->finish();
+  }
+  if (auto r = sec->section("sinusoid")) {
+    car::SinusoidParams& p = l.sinusoid;
+    p.mean_speed_mps = r->number("mean_speed_mps", p.mean_speed_mps, closed(0.0, 60.0));
+    p.amplitude_mps = r->number("amplitude_mps", p.amplitude_mps, closed(0.0, 60.0));
+    p.period_s = r->number("period_s", p.period_s, above(0.0));
+    p.phase_rad = r->number("phase_rad", p.phase_rad);
+    if (p.amplitude_mps > p.mean_speed_mps) r->fail("amplitude_mps", "must not exceed mean_speed_mps");
+    model_check(*r, [&] { car::validate(p); });
+    r->finish();
+  }
+  if (auto r = sec->section("stop_and_go")) {
+    car::StopAndGoParams& p = l.stop_and_go;
+    p.high_speed_mps = r->number("high_speed_mps", p.high_speed_mps, closed(0.0, 60.0));
+    p.low_speed_mps = r->number("low_speed_mps", p.low_speed_mps, closed(0.0, 60.0));
+    p.cruise_s = r->number("cruise_s", p.cruise_s, at_least(0.0));
+    p.stop_s = r->number("stop_s", p.stop_s, at_least(0.0));
+    p.decel_mps2 = r->number("decel_mps2", p.decel_mps2, open_closed(0.0, 12.0));
+    p.accel_mps2 = r->number("accel_mps2", p.accel_mps2, open_closed(0.0, 10.0));
+    p.horizon_s = r->number("horizon_s", p.horizon_s, above(0.0));
+    if (p.low_speed_mps > p.high_speed_mps) r->fail("low_speed_mps", "must not exceed high_speed_mps");
+    model_check(*r, [&] { car::validate(p); });
+    r->finish();
+  }
+  if (auto r = sec->section("controller")) {
+    car::LeadControllerParams& p = l.controller;
+    p.kp_per_s = r->number("kp_per_s", p.kp_per_s, above(0.0));
+    p.ki_per_s2 = r->number("ki_per_s2", p.ki_per_s2, at_least(0.0));
+    p.integral_limit_mps = r->number("integral_limit_mps", p.integral_limit_mps, at_least(0.0));
+    model_check(*r, [&] { car::validate(p); });
+    r->finish();
+  }
+  sec->finish();
+}
+
+void read_population(Section& sec, car::PopulationParams& p) {
+  p.max_accel_mps2 = range_pair(sec, "max_accel_mps2", p.max_accel_mps2, closed(0.1, 10.0));
+  p.comfort_decel_mps2 = range_pair(sec, "comfort_decel_mps2", p.comfort_decel_mps2, closed(0.1, 10.0));
+  p.min_gap_m = range_pair(sec, "min_gap_m", p.min_gap_m, closed(0.0, 20.0));
+  p.time_headway_s = range_pair(sec, "time_headway_s", p.time_headway_s, closed(0.1, 5.0));
+  p.desired_speed_mps = range_pair(sec, "desired_speed_mps", p.desired_speed_mps, closed(1.0, 60.0));
+  p.reaction_delay_s = range_pair(sec, "reaction_delay_s", p.reaction_delay_s, closed(0.0, 3.0));
+  p.gap_noise_rel_sd = range_pair(sec, "gap_noise_rel_sd", p.gap_noise_rel_sd, closed(0.0, 0.5));
+  p.closing_speed_noise_sd_mps =
+      range_pair(sec, "closing_speed_noise_sd_mps", p.closing_speed_noise_sd_mps, closed(0.0, 5.0));
+  p.foot_transfer_s = range_pair(sec, "foot_transfer_s", p.foot_transfer_s, closed(0.0, 2.0));
+  p.eyes_off_median_s = range_pair(sec, "eyes_off_median_s", p.eyes_off_median_s, closed(0.1, 10.0));
+  p.give_way_share = sec.number("give_way_share", p.give_way_share, unit_interval());
+  p.resist_share = sec.number("resist_share", p.resist_share, unit_interval());
+  if (p.give_way_share + p.resist_share > 1.0) sec.fail("resist_share", "give_way_share + resist_share must be <= 1");
+  sec.finish();
+}
+
+void read_lognormal(Section& sec, const std::string& prefix, car::LognormalSeconds& d, bool with_median) {
+  if (with_median) d.median_s = sec.number(prefix + "_median_s", d.median_s, above(0.0));
+  d.log_sd = sec.number(prefix + "_log_sd", d.log_sd, closed(0.0, 3.0));
+  d.min_s = sec.number(prefix + "_min_s", d.min_s, above(0.0));
+  d.max_s = sec.number(prefix + "_max_s", d.max_s, above(0.0));
+  if (d.min_s > d.max_s) sec.fail(prefix + "_max_s", "must be >= " + prefix + "_min_s");
+}
+
+void read_scripted(Section& sec, FollowingScenario& s, const std::filesystem::path& base_dir) {
+  car::ScriptedDriverParams& p = s.trainer.scripted;
+  p.kind = car::ScriptedDriverParams::Kind::PedalTrace;
+  if (sec.has("trace_file") && sec.has("time_s")) sec.fail("time_s", "give trace_file or time_s, not both");
+  if (sec.has("trace_file")) {
+    const std::filesystem::path path = resolve(base_dir, sec.text("trace_file", ""));
+    try {
+      p.pedal_trace = car::load_pedal_trace_csv(path);
+    } catch (const InputError& e) {
+      if (e.where().line > 0) throw;
+      sec.fail("trace_file", "cannot read pedal trace " + path.string());
+    }
+  } else {
+    const std::vector<double> t = sec.number_list("time_s", {}, at_least(0.0));
+    const std::vector<double> pos = sec.number_list("pedal", {}, unit_interval());
+    const std::vector<double> brake = sec.number_list("brake", std::vector<double>(pos.size(), 0.0), unit_interval());
+    if (t.empty()) sec.fail("time_s", "a scripted trainer needs trace_file or time_s/pedal/brake");
+    if (pos.size() != t.size()) sec.fail("pedal", "must have as many values as time_s");
+    if (brake.size() != t.size()) sec.fail("brake", "must have as many values as time_s");
+    p.pedal_trace.clear();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (i > 0 && !(t[i] > t[i - 1])) sec.fail("time_s", "must be strictly increasing");
+      p.pedal_trace.push_back({t[i], pos[i], brake[i]});
+    }
+  }
+  sec.finish();
+}
+
+void read_drivers(Section& root, FollowingScenario& s, const std::filesystem::path& base_dir) {
+  auto sec = root.section("drivers");
+  if (!sec) return;
+  const std::string trainer = sec->choice("trainer", "synthetic", {"synthetic", "scripted"});
+  s.trainer.kind = trainer == "scripted" ? TrainerSpec::Kind::Scripted : TrainerSpec::Kind::Synthetic;
+  if (auto syn = sec->section("synthetic")) {
+    car::SyntheticDriverParams& d = s.driver_base;
+    d.idm.delta = syn->number("idm_delta", d.idm.delta, closed(1.0, 10.0));
+    d.anticipate = syn->boolean("anticipate", d.anticipate);
+    d.noise_correlation_s = syn->number("noise_correlation_s", d.noise_correlation_s, above(0.0));
+    d.noise_smoothing_s = syn->number("noise_smoothing_s", d.noise_smoothing_s, at_least(0.0));
+    d.brake_margin_mps2 = syn->number("brake_margin_mps2", d.brake_margin_mps2, at_least(0.0));
+    model_check(*syn, [&] { car::check_synthetic_driver_params(d); });
+    syn->finish();
+  }
+  if (auto pop = sec->section("population")) read_population(*pop, s.population);
+  if (auto dis = sec->section("distraction")) {
+    read_lognormal(*dis, "eyes_off", s.distraction.eyes_off, false);
+    read_lognormal(*dis, "eyes_on", s.distraction.eyes_on, true);
+    dis->finish();
+  }
+  auto scripted = sec->section("scripted");
+  if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
+    if (!scripted) sec->fail("trainer", "\"scripted\" needs a [drivers.scripted] table with the pedal trace");
+    read_scripted(*scripted, s, base_dir);
+  } else if (scripted) {
+    scripted->fail_here("is only used with drivers.trainer = \"scripted\"");
+  }
+  sec->finish();
+}
+
+void read_pedal(Section& root, FollowingScenario& s) {
+  auto sec = root.section("pedal");
+  if (!sec) return;
+  car::PedalParams& p = s.pedal;
+  p.travel_m = sec->number("travel_m", p.travel_m, open_closed(0.0, 0.5));
+  p.moving_mass_kg = sec->number("moving_mass_kg", p.moving_mass_kg, open_closed(0.0, 20.0));
+  p.spring_preload_N = sec->number("spring_preload_N", p.spring_preload_N, closed(0.0, 500.0));
+  p.spring_stiffness_Npm = sec->number("spring_stiffness_Npm", p.spring_stiffness_Npm, closed(0.0, 100000.0));
+  p.damping_Nspm = sec->number("damping_Nspm", p.damping_Nspm, closed(0.0, 10000.0));
+  p.haptic_forces_N = fixed_list<3>(*sec, "haptic_forces_N", p.haptic_forces_N, closed(0.0, 500.0), false);
+  if (p.haptic_forces_N[0] != 0.0) sec->fail("haptic_forces_N", "the first level is \"no force\" and must be 0");
+  p.substeps = static_cast<int>(sec->integer("substeps", p.substeps, 1, 64));
+  model_check(*sec, [&] { car::check_pedal_params(p); });
+  sec->finish();
+}
+
+void read_learner(Section& root, FollowingScenario& s) {
+  auto sec = root.section("learner");
+  if (!sec) return;
+  FollowingLearnerSpec& l = s.learner;
+  learner::LearnerParams& p = l.params;
+  (void)sec->choice("algorithm", "satisficing", {"satisficing"});
+  p.alpha.constant_alpha = sec->number("alpha", p.alpha.constant_alpha, open_closed(0.0, 1.0));
+  p.gamma = sec->number("gamma", p.gamma, closed(0.0, 1.0));
+  p.tremble_H = sec->number("tremble_H", p.tremble_H, at_least(0.0));
+  p.tremble_decay = sec->number("tremble_decay", p.tremble_decay, open_closed(0.0, 1.0));
+  p.caution_q = sec->number("caution_q", p.caution_q, above(0.0));
+  p.initial_value = sec->number("initial_value", p.initial_value, above(0.0));
+  if (const auto problem = learner::check_params(p)) sec->fail(problem->key, problem->message);
+  l.train_hold_s = sec->number("train_hold_s", l.train_hold_s, closed(0.0, 60.0));
+  l.test_hold_s = sec->number("test_hold_s", l.test_hold_s, closed(0.0, 60.0));
+  l.max_hold_s = sec->number("max_hold_s", l.max_hold_s, closed(0.0, 3600.0));
+  if (l.max_hold_s > 0.0 && l.max_hold_s < std::max(l.train_hold_s, l.test_hold_s))
+    sec->fail("max_hold_s", "must be 0 (no cap) or at least train_hold_s and test_hold_s");
+  s.sensors.headway_edges_s =
+      fixed_list<8>(*sec, "headway_edges_s", s.sensors.headway_edges_s, above(0.0), true);
+  s.sensors.inverse_ttc_edges_per_s =
+      fixed_list<8>(*sec, "inverse_ttc_edges_per_s", s.sensors.inverse_ttc_edges_per_s, closed(-10.0, 10.0), true);
+  sec->finish();
+}
+
+void read_phases(Section& root, FollowingScenario& s, const std::filesystem::path& base_dir) {
+  auto sec = root.section("phases");
+  if (!sec) return;
+  PhaseSpec& p = s.phases;
+  const std::string run = sec->choice("run", "all", {"all", "train", "test"});
+  p.run = run == "train" ? PhaseSpec::Run::Train : run == "test" ? PhaseSpec::Run::Test : PhaseSpec::Run::All;
+  if (sec->has("policy")) {
+    const std::string text = sec->text("policy", "");
+    if (!text.empty()) {
+      p.policy_file = resolve(base_dir, text).string();
+      if (!std::filesystem::is_regular_file(p.policy_file))
+        sec->fail("policy", "no such table file: " + p.policy_file);
+    }
+  }
+  if (p.run == PhaseSpec::Run::Test && p.policy_file.empty())
+    sec->fail("run", "\"test\" needs a policy (phases.policy or --policy FILE)");
+  if (p.run == PhaseSpec::Run::Train && !p.policy_file.empty())
+    sec->fail("policy", "a policy file is tested, not trained: use run = \"test\" or \"all\"");
+  if (auto t = sec->section("train")) {
+    s.trainer.distracted = t->boolean("distracted", s.trainer.distracted);
+    t->finish();
+  }
+  if (auto t = sec->section("test")) {
+    p.subjects = static_cast<int>(t->integer("subjects", p.subjects, 1, 1000));
+    p.subjects_distracted = t->boolean("distracted", p.subjects_distracted);
+    p.common_seeds = t->boolean("common_seeds", p.common_seeds);
+    s.danger_headway_s = t->number("danger_headway_s", s.danger_headway_s, above(0.0));
+    t->finish();
+  }
+  sec->finish();
+}
+
+void read_reward(Section& root, FollowingScenario& s) {
+  auto sec = root.section("reward");
+  if (!sec) return;
+  car::ComfortParams& c = s.comfort;
+  c.window_s = sec->number("window_s", c.window_s, open_closed(0.0, 60.0));
+  c.effort_low_N = sec->number("effort_low_N", c.effort_low_N, above(0.0));
+  c.reversal_low_per_s = sec->number("reversal_low_per_s", c.reversal_low_per_s, above(0.0));
+  c.impedance_low_N = sec->number("impedance_low_N", c.impedance_low_N, above(0.0));
+  c.reversal_deadband_per_s = sec->number("reversal_deadband_per_s", c.reversal_deadband_per_s, at_least(0.0));
+  c.intent_deadband = sec->number("intent_deadband", c.intent_deadband, at_least(0.0));
+  model_check(*sec, [&] { car::check_comfort_params(c); });
+  s.learner.reward = sec->number("reward", s.learner.reward, above(0.0));
+  s.learner.collision_penalty = sec->number("collision_penalty", s.learner.collision_penalty, above(0.0));
+  sec->finish();
+}
+
+void read_output(Section& root, FollowingScenario& s) {
+  auto sec = root.section("output");
+  if (!sec) return;
+  s.output.log_rate_hz = sec->number("log_rate_hz", s.output.log_rate_hz, closed(0.0, 10000.0));
+  s.output.segment_logs = sec->boolean("segment_logs", s.output.segment_logs);
+  sec->finish();
+}
+
+void read_render(Section& root, FollowingScenario& s) {
+  auto sec = root.section("render");
+  if (!sec) return;
+  RenderSpec& r = s.render;
+  r.enabled = sec->boolean("enabled", r.enabled);
+  r.every_s = sec->number("every_s", r.every_s, above(0.0));
+  r.width = static_cast<int>(sec->integer("width", r.width, 16, 8192));
+  r.height = static_cast<int>(sec->integer("height", r.height, 16, 8192));
+  r.camera = sec->choice("camera", r.camera, {"chase", "side", "top"});
+  sec->finish();
+}
+
+void read_expectations(Section& root, const Document& doc, FollowingScenario& s) {
+  auto sec = root.section("expectations");
+  if (!sec) return;
+  const toml::table* table = doc.root.get_as<toml::table>("expectations");
+  for (const auto& [k, v] : *table) {
+    const std::string key(k.str());
+    bool known = false;
+    for (const auto& name : expectation_keys()) known |= name == key;
+    if (!known) sec->fail(key, "unknown summary key (see scenarios/README.md, \"Expectations\")");
+    auto band = sec->section(key);
+    if (!band) sec->fail(key, "must be a table such as { min = 0.3 } or { min = 0, max = 1 }");
+    ExpectationBand b;
+    if (band->has("min")) b.min = band->number("min", 0.0);
+    if (band->has("max")) b.max = band->number("max", 0.0);
+    if (!b.min && !b.max) band->fail_here("needs min, max or both");
+    if (b.min && b.max && *b.min > *b.max) band->fail("max", "must be >= min");
+    band->finish();
+    s.expectations[key] = b;
+  }
+  sec->finish();
+}
+
+toml::array list(const std::vector<double>& v) {
+  toml::array a;
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+template <std::size_t N>
+toml::array list(const std::array<double, N>& v) {
+  return list(std::vector<double>(v.begin(), v.end()));
+}
+
+toml::array pair(const car::UniformRange& r) { return list(std::vector<double>{r.lo, r.hi}); }
+
+const char* lead_kind_name(LeadSpec::Kind k) {
+  switch (k) {
+    case LeadSpec::Kind::Constant: return "constant";
+    case LeadSpec::Kind::Sinusoid: return "sinusoid";
+    case LeadSpec::Kind::StopAndGo: return "stop_and_go";
+    case LeadSpec::Kind::Schedule: return "schedule";
+    default: return "random_braking";
+  }
+}
+
+toml::table vehicle_toml(const car::VehicleParams& v) {
+  return toml::table{{"mass_kg", v.mass_kg},
+                     {"drag_coefficient", v.drag_coefficient},
+                     {"frontal_area_m2", v.frontal_area_m2},
+                     {"rolling_resistance", v.rolling_resistance},
+                     {"length_m", v.length_m},
+                     {"tyre_friction", v.tyre_friction}};
+}
+
+toml::table lead_toml(const LeadSpec& l) {
+  const auto& rb = l.random_braking;
+  const auto& sn = l.sinusoid;
+  const auto& sg = l.stop_and_go;
+  toml::table t{{"profile", lead_kind_name(l.kind)},
+                {"speed_mps", l.constant_speed_mps},
+                {"random_braking", toml::table{{"cruise_speed_mps", rb.cruise_speed_mps},
+                                               {"interval_min_s", rb.interval_min_s},
+                                               {"interval_max_s", rb.interval_max_s},
+                                               {"decel_min_mps2", rb.decel_min_mps2},
+                                               {"decel_max_mps2", rb.decel_max_mps2},
+                                               {"duration_min_s", rb.duration_min_s},
+                                               {"duration_max_s", rb.duration_max_s},
+                                               {"recovery_accel_mps2", rb.recovery_accel_mps2},
+                                               {"horizon_s", rb.horizon_s}}},
+                {"sinusoid", toml::table{{"mean_speed_mps", sn.mean_speed_mps},
+                                         {"amplitude_mps", sn.amplitude_mps},
+                                         {"period_s", sn.period_s},
+                                         {"phase_rad", sn.phase_rad}}},
+                {"stop_and_go", toml::table{{"high_speed_mps", sg.high_speed_mps},
+                                            {"low_speed_mps", sg.low_speed_mps},
+                                            {"cruise_s", sg.cruise_s},
+                                            {"stop_s", sg.stop_s},
+                                            {"decel_mps2", sg.decel_mps2},
+                                            {"accel_mps2", sg.accel_mps2},
+                                            {"horizon_s", sg.horizon_s}}},
+                {"controller", toml::table{{"kp_per_s", l.controller.kp_per_s},
+                                           {"ki_per_s2", l.controller.ki_per_s2},
+                                           {"integral_limit_mps", l.controller.integral_limit_mps}}}};
+  if (l.kind == LeadSpec::Kind::Schedule) {
+    std::vector<double> times, speeds;
+    for (const auto& k : l.schedule) {
+      times.push_back(k.time_s);
+      speeds.push_back(k.speed_mps);
+    }
+    t.insert("times_s", list(times));
+    t.insert("speeds_mps", list(speeds));
+  }
+  return t;
+}
+
+toml::table drivers_toml(const FollowingScenario& s) {
+  const car::PopulationParams& p = s.population;
+  const car::DistractionParams& d = s.distraction;
+  toml::table t{
+      {"trainer", s.trainer.kind == TrainerSpec::Kind::Scripted ? "scripted" : "synthetic"},
+      {"synthetic", toml::table{{"idm_delta", s.driver_base.idm.delta},
+                                {"anticipate", s.driver_base.anticipate},
+                                {"noise_correlation_s", s.driver_base.noise_correlation_s},
+                                {"noise_smoothing_s", s.driver_base.noise_smoothing_s},
+                                {"brake_margin_mps2", s.driver_base.brake_margin_mps2}}},
+      {"population", toml::table{{"max_accel_mps2", pair(p.max_accel_mps2)},
+                                 {"comfort_decel_mps2", pair(p.comfort_decel_mps2)},
+                                 {"min_gap_m", pair(p.min_gap_m)},
+                                 {"time_headway_s", pair(p.time_headway_s)},
+                                 {"desired_speed_mps", pair(p.desired_speed_mps)},
+                                 {"reaction_delay_s", pair(p.reaction_delay_s)},
+                                 {"gap_noise_rel_sd", pair(p.gap_noise_rel_sd)},
+                                 {"closing_speed_noise_sd_mps", pair(p.closing_speed_noise_sd_mps)},
+                                 {"foot_transfer_s", pair(p.foot_transfer_s)},
+                                 {"eyes_off_median_s", pair(p.eyes_off_median_s)},
+                                 {"give_way_share", p.give_way_share},
+                                 {"resist_share", p.resist_share}}},
+      {"distraction", toml::table{{"eyes_off_log_sd", d.eyes_off.log_sd},
+                                  {"eyes_off_min_s", d.eyes_off.min_s},
+                                  {"eyes_off_max_s", d.eyes_off.max_s},
+                                  {"eyes_on_median_s", d.eyes_on.median_s},
+                                  {"eyes_on_log_sd", d.eyes_on.log_sd},
+                                  {"eyes_on_min_s", d.eyes_on.min_s},
+                                  {"eyes_on_max_s", d.eyes_on.max_s}}}};
+  if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
+    std::vector<double> time, pedal, brake;
+    for (const auto& pt : s.trainer.scripted.pedal_trace) {
+      time.push_back(pt.time_s);
+      pedal.push_back(pt.pedal_position);
+      brake.push_back(pt.brake);
+    }
+    t.insert("scripted", toml::table{{"time_s", list(time)}, {"pedal", list(pedal)}, {"brake", list(brake)}});
+  }
+  return t;
+}
+
+}  // namespace
+
+const std::vector<std::string>& expectation_keys() {
+  static const std::vector<std::string> keys = {
+      "danger_fraction_haptic", "danger_fraction_passive", "danger_reduction", "danger_reduction_mean",
+      "wilcoxon_p",             "collisions_haptic",       "collisions_passive", "workload_haptic",
+      "workload_passive",       "impedance_haptic",        "impedance_passive", "subjects_better",
+      "haptic_on_fraction",     "train_collisions",        "train_reward_fraction", "real_time_factor"};
+  return keys;
+}
+
+FollowingScenario read_following_scenario(const Document& doc, const std::filesystem::path& base_dir) {
+  FollowingScenario s;
+  s.learner.params.alpha.kind = learner::AlphaSchedule::Kind::Constant;  // Section 5.1: alpha = 0.1, not decayed
+  s.world.on_collision = car::CollisionResponse::ResetGap;               // an episode goes on after a crash
+  s.distraction.enabled = true;
+  Section root = root_section(doc);
+  (void)root.choice("mode", "car_following", {"car_following"});
+  s.name = root.text("name", "");
+  s.seed = root.seed("seed", s.seed);
+  read_simulation(root, s);
+  read_road(root, s);
+  read_vehicles(root, s);
+  read_lead(root, s, base_dir);
+  read_drivers(root, s, base_dir);
+  read_pedal(root, s);
+  read_learner(root, s);
+  read_phases(root, s, base_dir);
+  read_reward(root, s);
+  read_output(root, s);
+  read_render(root, s);
+  read_expectations(root, doc, s);
+  if (s.phases.test_duration_s > s.lead.random_braking.horizon_s ||
+      s.phases.train_duration_s > s.lead.random_braking.horizon_s) {
+    if (s.lead.kind == LeadSpec::Kind::RandomBraking)
+      root.fail("lead", "lead.random_braking.horizon_s must cover the training and test durations");
+  }
+  root.finish();
+  return s;
+}
+
+toml::table following_scenario_to_toml(const FollowingScenario& s) {
+  const car::WorldParams& w = s.world;
+  const FollowingLearnerSpec& l = s.learner;
+  const car::ComfortParams& c = s.comfort;
+  const char* run = s.phases.run == PhaseSpec::Run::Train ? "train" : s.phases.run == PhaseSpec::Run::Test ? "test"
+                                                                                                            : "all";
+  toml::table phases{{"run", run},
+                     {"train", toml::table{{"distracted", s.trainer.distracted}}},
+                     {"test", toml::table{{"subjects", s.phases.subjects},
+                                          {"distracted", s.phases.subjects_distracted},
+                                          {"common_seeds", s.phases.common_seeds},
+                                          {"danger_headway_s", s.danger_headway_s}}}};
+  if (!s.phases.policy_file.empty()) phases.insert("policy", s.phases.policy_file);
+  toml::table expectations;
+  for (const auto& [key, band] : s.expectations) {
+    toml::table b;
+    if (band.min) b.insert("min", *band.min);
+    if (band.max) b.insert("max", *band.max);
+    expectations.insert(key, b);
+  }
+  return toml::table{
+      {"mode", "car_following"},
+      {"name", s.name},
+      {"seed", static_cast<std::int64_t>(s.seed)},
+      {"simulation", toml::table{{"dt_s", w.dt_s},
+                                 {"train_duration_s", s.phases.train_duration_s},
+                                 {"test_duration_s", s.phases.test_duration_s}}},
+      {"road", toml::table{{"initial_gap_m", w.initial_gap_m},
+                           {"initial_speed_mps", w.initial_speed_mps},
+                           {"on_collision", car::to_string(w.on_collision)},
+                           {"reset_gap_m", w.reset_gap_m}}},
+      {"vehicles", toml::table{{"lead", vehicle_toml(s.lead_vehicle)}, {"ego", vehicle_toml(s.ego_vehicle)}}},
+      {"lead", lead_toml(s.lead)},
+      {"drivers", drivers_toml(s)},
+      {"pedal", toml::table{{"travel_m", s.pedal.travel_m},
+                            {"moving_mass_kg", s.pedal.moving_mass_kg},
+                            {"spring_preload_N", s.pedal.spring_preload_N},
+                            {"spring_stiffness_Npm", s.pedal.spring_stiffness_Npm},
+                            {"damping_Nspm", s.pedal.damping_Nspm},
+                            {"haptic_forces_N", list(s.pedal.haptic_forces_N)},
+                            {"substeps", s.pedal.substeps}}},
+      {"learner", toml::table{{"algorithm", "satisficing"},
+                              {"alpha", l.params.alpha.constant_alpha},
+                              {"gamma", l.params.gamma},
+                              {"tremble_H", l.params.tremble_H},
+                              {"tremble_decay", l.params.tremble_decay},
+                              {"caution_q", l.params.caution_q},
+                              {"initial_value", l.params.initial_value},
+                              {"train_hold_s", l.train_hold_s},
+                              {"test_hold_s", l.test_hold_s},
+                              {"max_hold_s", l.max_hold_s},
+                              {"headway_edges_s", list(s.sensors.headway_edges_s)},
+                              {"inverse_ttc_edges_per_s", list(s.sensors.inverse_ttc_edges_per_s)}}},
+      {"phases", phases},
+      {"reward", toml::table{{"window_s", c.window_s},
+                             {"effort_low_N", c.effort_low_N},
+                             {"reversal_low_per_s", c.reversal_low_per_s},
+                             {"impedance_low_N", c.impedance_low_N},
+                             {"reversal_deadband_per_s", c.reversal_deadband_per_s},
+                             {"intent_deadband", c.intent_deadband},
+                             {"reward", l.reward},
+                             {"collision_penalty", l.collision_penalty}}},
+      {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz}, {"segment_logs", s.output.segment_logs}}},
+      {"render", toml::table{{"enabled", s.render.enabled},
+                             {"every_s", s.render.every_s},
+                             {"width", s.render.width},
+                             {"height", s.render.height},
+                             {"camera", s.render.camera}}},
+      {"expectations", expectations}};
+}
+
+}  // namespace satsim::config

@@ -1,0 +1,130 @@
+#pragma once
+// The car-following scenario (mode = "car_following"): everything a Section 5 run
+// depends on — the simulation step and durations, road and vehicles, the lead's speed
+// profile, the drivers (the trainer and the population of test subjects), the haptic
+// pedal, the learner and its decision holds, the phases, the comfort thresholds of the
+// reward, placeholders for rendering and regression bands, and the root seed.
+// scenarios/README.md documents every key with its unit, default and range. Loaded
+// from TOML and written back out as the effective scenario of a run, which reproduces
+// the run exactly when run alone (traces and policy paths are inlined or absolute).
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "config/toml_reader.h"
+#include "learner/learner_params.h"
+#include "sim/car/comfort.h"
+#include "sim/car/distraction.h"
+#include "sim/car/driver_scripted.h"
+#include "sim/car/driver_synthetic.h"
+#include "sim/car/lead_controller.h"
+#include "sim/car/lead_profile.h"
+#include "sim/car/pedal.h"
+#include "sim/car/population.h"
+#include "sim/car/road_world.h"
+#include "sim/car/sensors.h"
+#include "sim/car/vehicle_params.h"
+
+namespace satsim::config {
+
+// Which lead-speed profile each segment uses. Random braking is redrawn per segment from
+// the segment's seed; the other kinds are the same in every segment.
+struct LeadSpec {
+  enum class Kind { Constant, RandomBraking, Sinusoid, StopAndGo, Schedule };
+  Kind kind = Kind::RandomBraking;
+  double constant_speed_mps = 25.0;
+  car::RandomBrakingParams random_braking;
+  car::SinusoidParams sinusoid;
+  car::StopAndGoParams stop_and_go;
+  std::vector<car::SpeedKnot> schedule;  // Kind::Schedule (inline, or read from a trace file)
+  car::LeadControllerParams controller;
+};
+
+// Who trains: a synthetic driver (population member 0) or a scripted pedal trace.
+struct TrainerSpec {
+  enum class Kind { Synthetic, Scripted };
+  Kind kind = Kind::Synthetic;
+  car::ScriptedDriverParams scripted;  // Kind::Scripted: the trace, inline
+  bool distracted = false;             // the trainer does the secondary task while training
+};
+
+struct PhaseSpec {
+  enum class Run { All, Train, Test };
+  Run run = Run::All;
+  double train_duration_s = 900.0;     // Section 5.1: fifteen minutes
+  double test_duration_s = 600.0;      // Section 5.2: two 10-minute segments per subject
+  int subjects = 12;                   // Section 5.2: twelve test subjects
+  bool subjects_distracted = true;     // the secondary (math) task during testing
+  bool common_seeds = false;           // both segments of a subject see the same lead and noise draws
+  std::string policy_file;             // absolute path of a saved table file: test it instead of training
+};
+
+// The learner and how its decisions map onto the car (runner/following_training.h).
+struct FollowingLearnerSpec {
+  learner::LearnerParams params;       // alpha constant 0.1 and G = L = 1 by default (Section 5.1)
+  double train_hold_s = 0.66;          // minimum hold of a decision in training (Section 5.1)
+  double test_hold_s = 0.25;           // ... in testing
+  double max_hold_s = 3.0;             // a decision also ends here even if the state has not changed; 0 = never
+  double reward = 1.0;                 // reinforcer of a decision spent entirely comfortable (scaled by the share)
+  double collision_penalty = 1.0;      // a decision with a collision gets -collision_penalty
+};
+
+struct OutputSpec {
+  double log_rate_hz = 10.0;           // per-step CSV rows per simulated second; 0 = every physics step
+  bool segment_logs = true;            // one CSV per test segment (the training log is always written)
+};
+
+// Accepted and written back; read by the renderer, not by the headless runner.
+struct RenderSpec {
+  bool enabled = false;
+  double every_s = 10.0;
+  int width = 640;
+  int height = 360;
+  std::string camera = "chase";
+};
+
+// A band on one summary value for a later regression checker; absent ends are open.
+struct ExpectationBand {
+  std::optional<double> min;
+  std::optional<double> max;
+};
+
+struct FollowingScenario {
+  std::string name;
+  std::uint64_t seed = 1;
+  car::WorldParams world;              // dt_s (simulation) and the road keys
+  car::VehicleParams lead_vehicle;
+  car::VehicleParams ego_vehicle;
+  LeadSpec lead;
+  car::SyntheticDriverParams driver_base;   // population draws override its drawn fields
+  car::PopulationParams population;         // count is set to subjects + 1 when run
+  car::DistractionParams distraction;       // glance model; `enabled` is decided per phase
+  TrainerSpec trainer;
+  car::PedalParams pedal;
+  car::SensorParams sensors;           // the learner's bins
+  car::ComfortParams comfort;          // reward thresholds
+  FollowingLearnerSpec learner;
+  PhaseSpec phases;
+  OutputSpec output;
+  RenderSpec render;
+  std::map<std::string, ExpectationBand> expectations;
+  double danger_headway_s = 0.7;       // Section 5.2's "imminent danger" threshold
+};
+
+// The summary keys an [expectations] band may name.
+const std::vector<std::string>& expectation_keys();
+
+// Reads and checks a car-following scenario from a parsed document. `base_dir`
+// resolves relative trace and policy paths. Throws InputError on any problem.
+FollowingScenario read_following_scenario(const Document& doc, const std::filesystem::path& base_dir);
+
+// The effective scenario as TOML: every key with its value, traces inline.
+toml::table following_scenario_to_toml(const FollowingScenario& s);
+
+}  // namespace satsim::config

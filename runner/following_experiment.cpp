@@ -1,0 +1,148 @@
+#include "runner/following_experiment.h"
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "learner/satisficing_sets.h"
+#include "runner/following_segment.h"
+#include "sim/car/sensors.h"
+
+namespace satsim::runner {
+
+std::vector<std::int32_t> test_policy(const learner::Tables& tables, double caution_q) {
+  std::vector<std::int32_t> policy(tables.num_states());
+  const std::size_t n = tables.num_actions();
+  for (learner::StateId st = 0; st < tables.num_states(); ++st) {
+    const learner::ActionValues muA = learner::normalise(tables.g_row(st));
+    const learner::ActionValues muR = learner::normalise(tables.l_row(st));
+    policy[st] = static_cast<std::int32_t>(
+        learner::preferred_or_most_acceptable({muA.data(), n}, {muR.data(), n}, caution_q, 0));
+  }
+  return policy;
+}
+
+SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverProfile& subject,
+                          const std::vector<std::int32_t>& policy) {
+  SubjectResult out;
+  out.profile = subject;
+  const auto i = static_cast<std::uint64_t>(subject.index);
+  Rng order(derive_named_seed(s.seed, "order", i));
+  out.haptic_first = order.bernoulli(0.5);
+  for (int position = 0; position < 2; ++position) {
+    const bool haptic = (position == 0) == out.haptic_first;
+    const auto k = static_cast<std::uint64_t>(s.phases.common_seeds ? 0 : position);
+    SegmentSpec seg;
+    seg.driver = subject.driver;
+    seg.distracted = s.phases.subjects_distracted;
+    seg.eye_off_median_s = subject.distraction.eyes_off.median_s;
+    seg.sim_seed = derive_named_seed(subject.seed, "segment", k);
+    seg.lead_seed = derive_named_seed(s.seed, "lead_segment", 2 * i + k);
+    seg.duration_s = s.phases.test_duration_s;
+    seg.hold_s = s.learner.test_hold_s;
+    auto choose = [&](std::int32_t state) { return haptic ? policy[static_cast<std::size_t>(state)] : 0; };
+    SegmentResult r = drive_segment(s, seg, s.output.segment_logs, choose, [](const Decision&) {});
+    (haptic ? out.haptic : out.passive) = r.metrics;
+    (haptic ? out.haptic_log : out.passive_log) = std::move(r.log_csv);
+  }
+  return out;
+}
+
+std::vector<car::DriverProfile> following_population(const config::FollowingScenario& s) {
+  car::PopulationParams p = s.population;
+  p.count = s.phases.subjects + 1;
+  return car::draw_population(p, s.seed, s.driver_base, s.distraction);
+}
+
+namespace {
+
+learner::TableFile load_policy(const config::FollowingScenario& s) {
+  learner::TableFile f = learner::load_tables(s.phases.policy_file);
+  const bool ok = f.tables.kind() == learner::TableKind::GainLoss && f.tables.num_states() == car::kStateCount &&
+                  f.tables.num_actions() == s.pedal.haptic_forces_N.size();
+  if (!ok)
+    throw InputError({s.phases.policy_file, 0, 0}, "phases.policy",
+                     "needs G/L tables of 81 states and 3 actions (a car-following table file)");
+  return f;
+}
+
+std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
+                                        const std::vector<car::DriverProfile>& population,
+                                        const std::vector<std::int32_t>& policy, const FollowingOptions& options) {
+  const std::size_t n = population.size() - 1;
+  std::vector<SubjectResult> results(n);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        results[i] = run_subject(s, population[i + 1], policy);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+      done.fetch_add(1);
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), n);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  if (options.progress) {
+    std::thread main_worker(work);
+    std::size_t shown = ~std::size_t{0};
+    while (done.load() < n) {
+      if (done.load() != shown) options.progress(shown = done.load(), n);
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    main_worker.join();
+    options.progress(n, n);
+  } else {
+    work();
+  }
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+FollowingResult run_following(const config::FollowingScenario& s, const FollowingOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FollowingResult out;
+  out.population = following_population(s);
+  if (!s.phases.policy_file.empty()) {
+    learner::TableFile f = load_policy(s);
+    out.table_header = f.header;
+    out.tables = std::move(f.tables);
+  } else {
+    out.training = train_pedal(s, out.population[0]);
+    out.tables = out.training->tables;
+    out.table_header.algorithm = learner::Algorithm::Satisficing;
+    out.table_header.params = s.learner.params;
+    out.table_header.seed = out.training->learner_seed;
+    out.table_header.epochs_trained = out.training->decisions;
+  }
+  out.train_wall_seconds = seconds_since(t0);
+  out.policy = test_policy(out.tables, s.learner.params.caution_q);
+  if (s.phases.run != config::PhaseSpec::Run::Train) {
+    const auto t1 = std::chrono::steady_clock::now();
+    out.subjects = run_subjects(s, out.population, out.policy, options);
+    std::vector<double> passive, haptic;
+    for (const auto& r : out.subjects) {
+      passive.push_back(r.passive.danger_fraction);
+      haptic.push_back(r.haptic.danger_fraction);
+    }
+    out.wilcoxon = wilcoxon_signed_rank(passive, haptic);
+    out.test_wall_seconds = seconds_since(t1);
+  }
+  out.wall_seconds = seconds_since(t0);
+  return out;
+}
+
+}  // namespace satsim::runner

@@ -1,0 +1,71 @@
+#pragma once
+// Section 5.2: testing the learned pedal, and a whole car-following run (train, test or
+// both, per the scenario's phases).
+//
+// Test policy: per state, "no force" (action 0) when it is strongly satisficing, else the
+// satisficing action of maximal acceptability (learner::preferred_or_most_acceptable);
+// computed once from the tables, so testing draws no learner randomness.
+//
+// Subjects: population members 1..N (member 0 is the trainer and never a subject). Each
+// drives a haptic and a passive segment in an order drawn from its own stream
+// (derive_named_seed(root, "order", i)). Segment seeds: driver noise and glances from
+// derive_named_seed(driver seed, "segment", k), the lead's random braking from
+// derive_named_seed(root, "lead_segment", 2 i + k), k = the segment's position (0 first,
+// 1 second), or k = 0 for both when phases.test.common_seeds. Subjects run on worker
+// threads and are reduced in index order: any thread count gives the same bytes.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/following_scenario.h"
+#include "learner/table_io.h"
+#include "runner/following_metrics.h"
+#include "runner/following_training.h"
+#include "runner/wilcoxon.h"
+#include "sim/car/population.h"
+
+namespace satsim::runner {
+
+// The Section 5.2 action of every state of `tables` (G/L tables, 3 actions).
+std::vector<std::int32_t> test_policy(const learner::Tables& tables, double caution_q);
+
+struct SubjectResult {
+  car::DriverProfile profile;
+  bool haptic_first = false;
+  SegmentMetrics haptic, passive;
+  std::string haptic_log, passive_log;  // empty unless output.segment_logs
+};
+
+SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverProfile& subject,
+                          const std::vector<std::int32_t>& policy);
+
+struct FollowingResult {
+  std::optional<TrainingResult> training;       // absent when a policy file was tested
+  learner::TableFileHeader table_header;        // of the tables trained or loaded
+  learner::Tables tables;
+  std::vector<std::int32_t> policy;             // 81 actions
+  std::vector<car::DriverProfile> population;   // trainer + subjects
+  std::vector<SubjectResult> subjects;          // empty for phases.run = "train"
+  WilcoxonResult wilcoxon;                      // passive vs haptic danger fractions
+  double train_wall_seconds = 0.0;
+  double test_wall_seconds = 0.0;
+  double wall_seconds = 0.0;
+};
+
+struct FollowingOptions {
+  int threads = 1;
+  std::function<void(std::size_t, std::size_t)> progress;  // (subjects done, subjects), coordinating thread
+};
+
+// Runs the scenario's phases. A policy file (phases.policy) must hold satisficing G/L
+// tables of 81 states and 3 actions (InputError naming the file otherwise).
+FollowingResult run_following(const config::FollowingScenario& s, const FollowingOptions& options);
+
+// The drawn population of a scenario: subjects + 1 drivers.
+std::vector<car::DriverProfile> following_population(const config::FollowingScenario& s);
+
+}  // namespace satsim::runner

@@ -1,0 +1,50 @@
+#include "runner/following_training.h"
+
+#include "learner/satisficing_learner.h"
+#include "runner/following_segment.h"
+#include "sim/car/sensors.h"
+
+namespace satsim::runner {
+
+TrainingResult train_pedal(const config::FollowingScenario& s, const car::DriverProfile& trainer) {
+  const auto actions = static_cast<std::uint32_t>(s.pedal.haptic_forces_N.size());
+  learner::SatisficingLearner learner(car::kStateCount, actions, s.learner.params);
+  TrainingResult out;
+  out.learner_seed = derive_named_seed(s.seed, "learner");
+  out.visits.assign(car::kStateCount, 0);
+  Rng rng(out.learner_seed);
+
+  SegmentSpec seg;
+  if (s.trainer.kind == config::TrainerSpec::Kind::Scripted)
+    seg.driver = s.trainer.scripted;
+  else
+    seg.driver = trainer.driver;
+  seg.distracted = s.trainer.distracted;
+  seg.eye_off_median_s = trainer.distraction.eyes_off.median_s;
+  seg.sim_seed = derive_named_seed(trainer.seed, "train");
+  seg.lead_seed = derive_named_seed(s.seed, "lead_train");
+  seg.duration_s = s.phases.train_duration_s;
+  seg.hold_s = s.learner.train_hold_s;
+
+  std::uint64_t epoch = 0;
+  auto choose = [&](std::int32_t state) {
+    ++out.visits[static_cast<std::size_t>(state)];
+    return learner.explore(static_cast<learner::StateId>(state), rng);
+  };
+  auto decided = [&](const Decision& d) {
+    const double r = d.collision ? -s.learner.collision_penalty : s.learner.reward * d.comfort_share;
+    out.rewarded_decisions += r > 0.0 ? 1u : 0u;
+    out.penalised_decisions += r < 0.0 ? 1u : 0u;
+    learner.begin_epoch(epoch++);
+    learner.update(static_cast<learner::StateId>(d.state), static_cast<learner::ActionId>(d.action), r,
+                   static_cast<learner::StateId>(d.next_state), d.collision || d.episode_ended, rng);
+  };
+  SegmentResult r = drive_segment(s, seg, true, choose, decided);
+  out.decisions = r.decisions;
+  out.metrics = r.metrics;
+  out.log_csv = std::move(r.log_csv);
+  out.tables = learner.tables();
+  return out;
+}
+
+}  // namespace satsim::runner

@@ -1,0 +1,44 @@
+#pragma once
+// Section 5.1: training the haptic pedal on one driver.
+//
+// How decisions map onto the updates (2)-(3) of satisficing Q-learning:
+// - A decision (runner/following_segment.h) is one learning step: theta = the state bin it
+//   started in, a = the action explored uniformly from the strongly satisficing set of
+//   theta, theta' = the state bin on its last physics step.
+// - Its reinforcer r: -collision_penalty if a collision happened while it was held (L
+//   gets the penalty, (3)); otherwise reward x the share of its physics steps on which
+//   the comfort reinforcer was given (workload and impedance both low, sim/car/comfort.h),
+//   which feeds G only, (2). A decision that ends in a collision has a terminal next
+//   state (no future value): the scene after the reset is a new start.
+// - The epoch t of H_t = H * 0.999^t (Section 3.6) is the decision count: decision t is
+//   updated after begin_epoch(t). alpha is constant (0.1, Section 5.1) so only the
+//   tremble depends on t; with decisions of ~0.7-3 s the tremble is negligible after the
+//   first ~2-3 simulated hours, i.e. it matters for the whole 15-minute run.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/following_scenario.h"
+#include "learner/tables.h"
+#include "runner/following_metrics.h"
+#include "sim/car/population.h"
+
+namespace satsim::runner {
+
+struct TrainingResult {
+  learner::Tables tables;
+  std::uint64_t decisions = 0;
+  std::vector<std::uint64_t> visits;  // decisions started per state bin (81)
+  std::uint64_t rewarded_decisions = 0;
+  std::uint64_t penalised_decisions = 0;
+  SegmentMetrics metrics;
+  std::string log_csv;
+  std::uint64_t learner_seed = 0;
+};
+
+// Trains a satisficing learner on `trainer` (synthetic: population member 0; ignored for a
+// scripted trainer) for s.phases.train_duration_s.
+TrainingResult train_pedal(const config::FollowingScenario& s, const car::DriverProfile& trainer);
+
+}  // namespace satsim::runner
