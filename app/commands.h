@@ -25,6 +25,17 @@ int run_command(const RunOptions& options);
 
 int validate_command(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 
+struct CheckOptions {
+  std::vector<std::string> files;
+  std::string junit;      // JUnit XML report path; empty = none
+  bool update = false;    // rewrite expected hashes that differ
+  int threads = 0;        // 0 = all cores
+  bool quiet = false;
+};
+// Runs each scenario and checks its [expectations] (runner/check.h): 0 all passed,
+// 1 an expectation failed, 2 bad input.
+int check_command(const CheckOptions& options);
+
 struct BenchPaperOptions {
   int learners = 0;       // 0 = the default scale (see bench_paper.cpp)
   int epochs = 0;         // 0 = the default

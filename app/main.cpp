@@ -61,6 +61,14 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("files", validate_files, "Scenario files")->required();
   validate_cmd->add_option("--set", validate_overrides, "Override a key, as for run");
 
+  CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand("check", "Run scenarios and check their [expectations]");
+  check_cmd->add_option("files", check.files, "Scenario files")->required();
+  check_cmd->add_option("--junit", check.junit, "Write a JUnit XML report here");
+  check_cmd->add_flag("--update", check.update, "Rewrite the expected hashes after an intended change");
+  check_cmd->add_option("--threads", check.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  check_cmd->add_flag("--quiet", check.quiet, "No line per scenario on stderr");
+
   CLI::App* bench_cmd = app.add_subcommand("bench", "Reproductions and benchmarks");
   bench_cmd->require_subcommand(1);
   BenchPaperOptions paper;
@@ -98,6 +106,7 @@ int main(int argc, char** argv) {
     return run_command(run);
   }
   if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
+  if (check_cmd->parsed()) return check_command(check);
   if (paper_cmd->parsed()) return bench_paper_command(paper);
   return kExitBadInput;
 }

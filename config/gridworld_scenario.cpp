@@ -129,6 +129,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
     s.tables = t == "none" ? TableOutput::None : t == "all" ? TableOutput::All : TableOutput::First;
     o->finish();
   }
+  s.expectations = read_expectations(doc, root);
   root.finish();
   return s;
 }
@@ -174,7 +175,7 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                          {"running_mean_points", x.running_mean_points},
                          {"convergence_tolerance", x.convergence_tolerance}};
   const char* tables = s.tables == TableOutput::None ? "none" : s.tables == TableOutput::All ? "all" : "first";
-  return toml::table{{"mode", "gridworld"},
+  toml::table out{{"mode", "gridworld"},
                      {"name", s.name},
                      {"seed", static_cast<std::int64_t>(s.seed)},
                      {"world", world},
@@ -185,6 +186,8 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                      {"learner", learner},
                      {"experiment", experiment},
                      {"output", toml::table{{"tables", tables}}}};
+  if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
+  return out;
 }
 
 }  // namespace satsim::config

@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "config/expectations.h"
 #include "config/toml_reader.h"
 #include "learner/algorithm.h"
 #include "learner/learner_params.h"
@@ -50,6 +51,7 @@ struct GridScenario {
   learner::LearnerParams learner;
   GridExperimentParams experiment;
   TableOutput tables = TableOutput::First;
+  Expectations expectations;         // checked by `satsim check`, not by `satsim run`
 };
 
 // The paper's convergence tolerance for a slip level (Section 4.3).

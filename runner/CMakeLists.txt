@@ -4,3 +4,5 @@ add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experim
   following_outputs.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld satsim_car Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)
+# satsim check: expectations of scenario files against their runs.
+target_sources(satsim_runner PRIVATE check.cpp)
