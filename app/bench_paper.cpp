@@ -35,7 +35,7 @@ using runner::AlgorithmResult;
 // `learners` is per configuration: all in the one world of Section 4.2, spread over the
 // ten worlds of a density in Section 4.3 (at least one a world), so --learners 1000 is
 // the paper's scale in both.
-constexpr int kDefaultLearners = 10;
+constexpr int kDefaultLearners = 50;
 constexpr int kWorldsPerDensity = 10;
 constexpr int kDefaultEpochs = 20000;
 
@@ -298,9 +298,9 @@ int bench_paper_command(const BenchPaperOptions& o) {
       if (want("4.2"))
         ok &= plot(out, "fig4_collisions_rc0.99",
                    "set title 'Figure 4: collisions per test trial, corridor world, rc = 0.99'\nset xlabel 'epoch'\n"
-                   "set ylabel 'collisions'\nset logscale y\nplot for [a in 'satisficing softmax greedy'] "
-                   "'section4_2_curves.csv' using ((strcol(1) eq '0.99' && strcol(2) eq a) ? $3 : 1/0):($5 > 0 ? $5 "
-                   ": 1e-3) with lines title a\n");
+                   "set ylabel 'mean collisions per test trial'\nplot for [a in 'satisficing softmax greedy'] "
+                   "'section4_2_curves.csv' using ((strcol(1) eq '0.99' && strcol(2) eq a) ? $3 : 1/0):5 "
+                   "with lines title a\n");
       if (want("4.3")) {
         const char* figs[4][4] = {{"fig5_path_rc0.99", "0.99", "4", "Figure 5: path length, rc = 0.99"},
                                   {"fig6_path_rc0.60", "0.60", "4", "Figure 6: path length, rc = 0.60"},
