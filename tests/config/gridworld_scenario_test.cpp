@@ -55,8 +55,8 @@ TEST(GridScenario, EveryShippedGridworldScenarioLoads) {
 }
 
 TEST(GridScenario, ErrorsNameFileLineAndKey) {
-  EXPECT_EQ(error_of(""), "t.toml:1:1: mode: is required (\"gridworld\")");
-  EXPECT_EQ(error_of("mode = \"grid\"\n"), "t.toml:1:8: mode: must be one of gridworld, got 'grid'");
+  EXPECT_EQ(error_of(""), "t.toml:1:1: mode: is required (\"gridworld\" or \"car_following\")");
+  EXPECT_EQ(error_of("mode = \"grid\"\n"), "t.toml:1:8: mode: must be one of gridworld, car_following, got 'grid'");
   EXPECT_EQ(error_of("mode = \"gridworld\"\n"),
             "t.toml:1:1: world: is required (a [world] table with map, map_text or [world.random])");
   EXPECT_EQ(error_of(std::string(kMinimal) + "rc = 1.5\n"), "t.toml:4:6: world.rc: must be (0, 1], got 1.5");
