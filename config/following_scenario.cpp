@@ -1,13 +1,22 @@
 #include "config/following_scenario.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
 
 namespace satsim::config {
 namespace {
+
+std::string number_text(double v) {
+  std::ostringstream ss;
+  ss.precision(12);
+  ss << v;
+  return ss.str();
+}
 
 // Runs a model struct's own check (std::invalid_argument naming the field) and reports
 // it at the table that set the values.
@@ -373,28 +382,6 @@ void read_render(Section& root, FollowingScenario& s) {
   sec->finish();
 }
 
-void read_expectations(Section& root, const Document& doc, FollowingScenario& s) {
-  auto sec = root.section("expectations");
-  if (!sec) return;
-  const toml::table* table = doc.root.get_as<toml::table>("expectations");
-  for (const auto& [k, v] : *table) {
-    const std::string key(k.str());
-    bool known = false;
-    for (const auto& name : expectation_keys()) known |= name == key;
-    if (!known) sec->fail(key, "unknown summary key (see scenarios/README.md, \"Expectations\")");
-    auto band = sec->section(key);
-    if (!band) sec->fail(key, "must be a table such as { min = 0.3 } or { min = 0, max = 1 }");
-    ExpectationBand b;
-    if (band->has("min")) b.min = band->number("min", 0.0);
-    if (band->has("max")) b.max = band->number("max", 0.0);
-    if (!b.min && !b.max) band->fail_here("needs min, max or both");
-    if (b.min && b.max && *b.min > *b.max) band->fail("max", "must be >= min");
-    band->finish();
-    s.expectations[key] = b;
-  }
-  sec->finish();
-}
-
 toml::array list(const std::vector<double>& v) {
   toml::array a;
   for (double x : v) a.push_back(x);
@@ -511,15 +498,6 @@ toml::table drivers_toml(const FollowingScenario& s) {
 
 }  // namespace
 
-const std::vector<std::string>& expectation_keys() {
-  static const std::vector<std::string> keys = {
-      "danger_fraction_haptic", "danger_fraction_passive", "danger_reduction", "danger_reduction_mean",
-      "wilcoxon_p",             "collisions_haptic",       "collisions_passive", "workload_haptic",
-      "workload_passive",       "impedance_haptic",        "impedance_passive", "subjects_better",
-      "haptic_on_fraction",     "train_collisions",        "train_reward_fraction", "real_time_factor"};
-  return keys;
-}
-
 FollowingScenario read_following_scenario(const Document& doc, const std::filesystem::path& base_dir) {
   FollowingScenario s;
   s.learner.params.alpha.kind = learner::AlphaSchedule::Kind::Constant;  // Section 5.1: alpha = 0.1, not decayed
@@ -540,12 +518,11 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
   read_reward(root, s);
   read_output(root, s);
   read_render(root, s);
-  read_expectations(root, doc, s);
-  if (s.phases.test_duration_s > s.lead.random_braking.horizon_s ||
-      s.phases.train_duration_s > s.lead.random_braking.horizon_s) {
-    if (s.lead.kind == LeadSpec::Kind::RandomBraking)
-      root.fail("lead", "lead.random_braking.horizon_s must cover the training and test durations");
-  }
+  s.expectations = read_expectations(doc, root);
+  const double longest_s = std::max(s.phases.train_duration_s, s.phases.test_duration_s);
+  if (s.lead.kind == LeadSpec::Kind::RandomBraking && s.lead.random_braking.horizon_s < longest_s)
+    root.fail("lead", "random_braking.horizon_s (" + number_text(s.lead.random_braking.horizon_s) +
+                          " s) must cover the longest segment (" + number_text(longest_s) + " s)");
   root.finish();
   return s;
 }
@@ -563,14 +540,7 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                                           {"common_seeds", s.phases.common_seeds},
                                           {"danger_headway_s", s.danger_headway_s}}}};
   if (!s.phases.policy_file.empty()) phases.insert("policy", s.phases.policy_file);
-  toml::table expectations;
-  for (const auto& [key, band] : s.expectations) {
-    toml::table b;
-    if (band.min) b.insert("min", *band.min);
-    if (band.max) b.insert("max", *band.max);
-    expectations.insert(key, b);
-  }
-  return toml::table{
+  toml::table out{
       {"mode", "car_following"},
       {"name", s.name},
       {"seed", static_cast<std::int64_t>(s.seed)},
@@ -617,8 +587,9 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                              {"every_s", s.render.every_s},
                              {"width", s.render.width},
                              {"height", s.render.height},
-                             {"camera", s.render.camera}}},
-      {"expectations", expectations}};
+                             {"camera", s.render.camera}}}};
+  if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
+  return out;
 }
 
 }  // namespace satsim::config

@@ -10,13 +10,13 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <toml++/toml.h>
 
+#include "config/expectations.h"
 #include "config/toml_reader.h"
 #include "learner/learner_params.h"
 #include "sim/car/comfort.h"
@@ -89,12 +89,6 @@ struct RenderSpec {
   std::string camera = "chase";
 };
 
-// A band on one summary value for a later regression checker; absent ends are open.
-struct ExpectationBand {
-  std::optional<double> min;
-  std::optional<double> max;
-};
-
 struct FollowingScenario {
   std::string name;
   std::uint64_t seed = 1;
@@ -113,12 +107,9 @@ struct FollowingScenario {
   PhaseSpec phases;
   OutputSpec output;
   RenderSpec render;
-  std::map<std::string, ExpectationBand> expectations;
+  Expectations expectations;           // checked by `satsim check` (config/expectations.h), not by `satsim run`
   double danger_headway_s = 0.7;       // Section 5.2's "imminent danger" threshold
 };
-
-// The summary keys an [expectations] band may name.
-const std::vector<std::string>& expectation_keys();
 
 // Reads and checks a car-following scenario from a parsed document. `base_dir`
 // resolves relative trace and policy paths. Throws InputError on any problem.
