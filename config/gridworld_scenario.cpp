@@ -127,6 +127,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
   if (auto o = root.section("output")) {
     const std::string t = o->choice("tables", "first", {"none", "first", "all"});
     s.tables = t == "none" ? TableOutput::None : t == "all" ? TableOutput::All : TableOutput::First;
+    s.pictures = o->boolean("pictures", s.pictures);
     o->finish();
   }
   s.expectations = read_expectations(doc, root);
@@ -185,7 +186,7 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                                              {"hazard", s.rewards.hazard}}},
                      {"learner", learner},
                      {"experiment", experiment},
-                     {"output", toml::table{{"tables", tables}}}};
+                     {"output", toml::table{{"tables", tables}, {"pictures", s.pictures}}}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;
 }

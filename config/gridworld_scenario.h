@@ -51,6 +51,7 @@ struct GridScenario {
   learner::LearnerParams learner;
   GridExperimentParams experiment;
   TableOutput tables = TableOutput::First;
+  bool pictures = true;               // pictures/*.png of learner 0 of world 0 (runner/gridworld_pictures.h)
   Expectations expectations;         // checked by `satsim check`, not by `satsim run`
 };
 

@@ -4,5 +4,8 @@ add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experim
   following_outputs.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld satsim_car Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)
+# Pictures of runs (render/ on OSMesa): gridworld policy and value maps, car-following episodes.
+target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp episode_pictures.cpp)
+target_link_libraries(satsim_runner PUBLIC satsim_render)
 # satsim check: expectations of scenario files against their runs.
 target_sources(satsim_runner PRIVATE check.cpp)

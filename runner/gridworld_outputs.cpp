@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "learner/table_io.h"
+#include "runner/gridworld_pictures.h"
 
 namespace satsim::runner {
 
@@ -106,6 +107,8 @@ OutputSet gridworld_outputs(const config::GridScenario& s, const std::vector<Alg
       out.add(file, learner::format_tables(h, r.tables[i]));
     }
   }
+  if (s.pictures)
+    for (auto& [name, png] : gridworld_pictures(s, results)) out.add(name, std::move(png));
   return out;
 }
 
