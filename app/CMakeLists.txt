@@ -1,4 +1,4 @@
 # app: the satsim command-line tool (CLI11). Thin: parses flags, calls runner/.
-add_executable(satsim main.cpp run_command.cpp bench_paper.cpp check_command.cpp)
-target_link_libraries(satsim PRIVATE satsim_runner CLI11::CLI11 nlohmann_json::nlohmann_json satsim_warnings)
+add_executable(satsim main.cpp run_command.cpp bench_paper.cpp render_command.cpp check_command.cpp)
+target_link_libraries(satsim PRIVATE satsim_runner satsim_render CLI11::CLI11 nlohmann_json::nlohmann_json satsim_warnings)
 target_compile_definitions(satsim PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -36,6 +36,17 @@ struct CheckOptions {
 // 1 an expectation failed, 2 bad input.
 int check_command(const CheckOptions& options);
 
+struct RenderOptions {
+  std::vector<std::string> logs;  // car-following step logs (sim/car/step_log.h CSV)
+  std::string out_dir;            // one log: its pictures here; several: in out_dir/<log file stem>/
+  double every_s = 5.0;           // periodic snapshots every N s; <= 0: events only
+  std::string camera = "chase";   // chase, side or top
+  int width_px = 640;             // snapshot size
+  int height_px = 360;
+};
+// Draws snapshots and filmstrips of saved logs without simulating (runner/episode_pictures.h).
+int render_command(const RenderOptions& options);
+
 struct BenchPaperOptions {
   int learners = 0;       // 0 = the default scale (see bench_paper.cpp)
   int epochs = 0;         // 0 = the default

@@ -69,6 +69,16 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--threads", check.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   check_cmd->add_flag("--quiet", check.quiet, "No line per scenario on stderr");
 
+  RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Draw snapshots and filmstrips of saved car-following logs");
+  render_cmd->add_option("logs", render.logs, "Step logs (CSV, as a car-following run writes them)")->required();
+  render_cmd->add_option("--out", render.out_dir, "Output folder (several logs: one sub-folder each)")->required();
+  render_cmd->add_option("--every", render.every_s, "Snapshot every S seconds, and at events (0 = events only)");
+  render_cmd->add_option("--camera", render.camera, "chase, side or top")
+      ->check(CLI::IsMember({"chase", "side", "top"}));
+  render_cmd->add_option("--width", render.width_px, "Snapshot width in pixels")->check(CLI::Range(16, 8192));
+  render_cmd->add_option("--height", render.height_px, "Snapshot height in pixels")->check(CLI::Range(16, 8192));
+
   CLI::App* bench_cmd = app.add_subcommand("bench", "Reproductions and benchmarks");
   bench_cmd->require_subcommand(1);
   BenchPaperOptions paper;
@@ -107,6 +117,7 @@ int main(int argc, char** argv) {
   }
   if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
   if (check_cmd->parsed()) return check_command(check);
+  if (render_cmd->parsed()) return render_command(render);
   if (paper_cmd->parsed()) return bench_paper_command(paper);
   return kExitBadInput;
 }
