@@ -1,1 +1,9 @@
 satsim_add_test(runner_test SOURCES statistics_test.cpp gridworld_experiment_test.cpp LIBS satsim_runner)
+# Pictures of runs: gridworld policy/value maps, car-following episode snapshots.
+target_sources(runner_test PRIVATE gridworld_pictures_test.cpp episode_pictures_test.cpp)
+target_link_libraries(runner_test PRIVATE satsim_render)
+# `satsim render` end to end on the logs in tests/data (exit codes 0 and 2, nothing written on a bad log).
+add_test(NAME satsim_render_cli
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/render_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}/tests/data
+          ${CMAKE_CURRENT_BINARY_DIR}/render_cli)
+set_tests_properties(satsim_render_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
