@@ -1,5 +1,6 @@
 #include "config/expectations.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -12,6 +13,14 @@ std::string number_text(double v) {
   ss.precision(12);
   ss << v;
   return ss.str();
+}
+
+// "a", "b" -> "a.b".
+std::string join(const std::string& prefix, const std::string& key) {
+  std::string out = prefix;
+  if (!out.empty()) out += '.';
+  out += key;
+  return out;
 }
 
 bool is_band_table(const toml::table& t) {
@@ -40,7 +49,7 @@ void read_bands(Section& s, const toml::table& t, const std::string& prefix, Exp
   for (const auto& [k, node] : t) {
     const std::string key(k.str());
     if (prefix.empty() && key == "hashes") continue;
-    const std::string metric = prefix.empty() ? key : prefix + "." + key;
+    const std::string metric = join(prefix, key);
     if (!node.is_table()) s.fail(key, "must be a band such as { min = 0, max = 2 } or { equals = 0 }");
     Section child = *s.section(key);
     if (is_band_table(*node.as_table())) {
@@ -64,7 +73,7 @@ bool is_hash(const std::string& h) {
 void read_hashes(Section& s, const toml::table& t, const std::string& prefix, Expectations& out) {
   for (const auto& [k, node] : t) {
     const std::string key(k.str());
-    const std::string file = prefix.empty() ? key : prefix + "." + key;
+    const std::string file = join(prefix, key);
     if (node.is_table()) {
       Section child = *s.section(key);
       read_hashes(child, *node.as_table(), file, out);
@@ -86,11 +95,22 @@ void read_hashes(Section& s, const toml::table& t, const std::string& prefix, Ex
 }  // namespace
 
 std::string MetricBand::describe() const {
-  if (equals) return "= " + number_text(*equals) + (tolerance > 0 ? " ± " + number_text(tolerance) : "");
-  if (min && max) return "[" + number_text(*min) + ", " + number_text(*max) + "]";
-  if (min) return ">= " + number_text(*min);
-  if (max) return "<= " + number_text(*max);
-  return "any";
+  // A stream, not string concatenation: gcc 12 warns falsely (-Wrestrict) on the latter here.
+  std::ostringstream ss;
+  ss.precision(12);
+  if (equals) {
+    ss << "= " << *equals;
+    if (tolerance > 0) ss << " ± " << tolerance;
+  } else if (min && max) {
+    ss << "[" << *min << ", " << *max << "]";
+  } else if (min) {
+    ss << ">= " << *min;
+  } else if (max) {
+    ss << "<= " << *max;
+  } else {
+    ss << "any";
+  }
+  return ss.str();
 }
 
 bool MetricBand::contains(double value) const {
@@ -105,6 +125,8 @@ Expectations read_expectations(const Document& doc, Section& root) {
   if (!ex) return out;
   const toml::table& table = *doc.root.get("expectations")->as_table();
   read_bands(*ex, table, "", out);
+  std::sort(out.bands.begin(), out.bands.end(),
+            [](const MetricBand& a, const MetricBand& b) { return a.metric < b.metric; });
   if (auto h = ex->section("hashes")) {
     read_hashes(*h, *table.get("hashes")->as_table(), "", out);
     h->finish();

@@ -53,7 +53,7 @@ struct MetricBand {
 };
 
 struct Expectations {
-  std::vector<MetricBand> bands;              // in the order of their metric paths
+  std::vector<MetricBand> bands;              // sorted by metric path
   std::map<std::string, std::string> hashes;  // output file -> hex64 of fnv1a64
 
   bool empty() const { return bands.empty() && hashes.empty(); }
