@@ -95,7 +95,18 @@ render::Image side_by_side(const std::vector<render::Image>& panels) {
 
 constexpr const char* kPicturesOff = "; set [output] pictures = false (--set output.pictures=false) to run without pictures";
 
+render::Renderer make_renderer(int width_px, int height_px) {
+  try {
+    return render::Renderer(width_px, height_px);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("gridworld pictures need off-screen OpenGL 3.3 (OSMesa, llvmpipe): ") +
+                             e.what() + kPicturesOff);
+  }
+}
+
 }  // namespace
+
+void check_picture_renderer() { (void)make_renderer(16, 16); }
 
 std::uint64_t picture_trial_seed(std::uint64_t root_seed) { return derive_named_seed(root_seed, "picture-trial"); }
 
@@ -178,13 +189,7 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
   if (size.width_px + opt.colorbar_px > 8192 || size.height_px > 8192)
     throw std::runtime_error("gridworld pictures: the world is too large to draw (" + std::to_string(size.width_px) +
                              " x " + std::to_string(size.height_px) + " px)" + kPicturesOff);
-  std::optional<render::Renderer> renderer;
-  try {
-    renderer.emplace(size.width_px, size.height_px);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("gridworld pictures need off-screen OpenGL 3.3 (OSMesa, llvmpipe): ") +
-                             e.what() + kPicturesOff);
-  }
+  render::Renderer renderer = make_renderer(size.width_px, size.height_px);
   const std::uint64_t seed = picture_trial_seed(s.seed);
   try {
     for (const AlgorithmResult& r : results) {
@@ -194,11 +199,11 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
       const TrialReplay trial =
           replay_test_trial(r.algorithm, t, s.learner, world, s.experiment.test_step_cap, seed);
       files["pictures/" + name + "_policy.png"] =
-          render::encode_png(render::render_gridworld(*renderer, policy_picture(r.algorithm, t, s.learner,
+          render::encode_png(render::render_gridworld(renderer, policy_picture(r.algorithm, t, s.learner,
                                                                                world.map(), trial), opt));
       std::vector<render::Image> panels;
       for (const render::GridPicture& p : value_pictures(r.algorithm, t, world.map()))
-        panels.push_back(render::render_gridworld(*renderer, p, opt));
+        panels.push_back(render::render_gridworld(renderer, p, opt));
       files["pictures/" + name + "_values.png"] = render::encode_png(side_by_side(panels));
     }
   } catch (const std::runtime_error& e) {

@@ -54,6 +54,11 @@ std::vector<render::GridPicture> value_pictures(learner::Algorithm algorithm, co
 // Cell size for a map: large enough that titles fit on small maps, 8..80 px.
 render::GridPictureOptions picture_options(const grid::GridMap& map);
 
+// Throws the std::runtime_error gridworld_pictures would throw when off-screen rendering
+// is unavailable. A caller with pictures on can call it before training, to fail at once
+// rather than after the run.
+void check_picture_renderer();
+
 // Every picture of a finished run: file name (under pictures/) -> PNG bytes.
 // Throws std::runtime_error with a message naming the cause and [output] pictures = false
 // when off-screen rendering (OSMesa) is not available or fails.

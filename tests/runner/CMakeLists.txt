@@ -9,3 +9,7 @@ add_test(NAME satsim_render_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/render_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}/tests/data
           ${CMAKE_CURRENT_BINARY_DIR}/render_cli)
 set_tests_properties(satsim_render_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+# Gridworld run pictures end to end: same bytes for any thread count, a clear failure without GL 3.3.
+add_test(NAME satsim_gridworld_pictures_cli
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/gridworld_pictures_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/gridworld_pictures_cli)

@@ -194,6 +194,11 @@ TEST(GridworldPictures, ValuesHaveTwoPanelsForGainLossAndOneForQ) {
   EXPECT_EQ(panels[1].heat_title, "μR");
 }
 
+TEST(GridworldPictures, RendererIsAvailableHere) {
+  // The failure without OpenGL 3.3 is checked end to end by ctest satsim_gridworld_pictures_cli.
+  EXPECT_NO_THROW(check_picture_renderer());
+}
+
 TEST(GridworldPictures, OffWhenTheScenarioSaysSoOrNoTablesAreKept) {
   const config::GridScenario off = figure1({{"output.pictures", "false"}, {"experiment.epochs", "100"}});
   EXPECT_FALSE(off.pictures);
