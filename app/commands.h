@@ -56,6 +56,28 @@ struct BenchPaperOptions {
 };
 int bench_paper_command(const BenchPaperOptions& options);
 
+struct SweepOptions {
+  std::string file;              // sweep file (docs/SWEEPS.md)
+  std::string out_dir;           // default: out/<sweep file stem>
+  int threads = 0;               // 0 = all cores; results do not depend on it
+  std::string shard;             // "I/N": only runs with index % N == I; empty = all
+  std::string emit;              // "slurm" or "parallel": print a script instead of running
+  std::size_t shards = 0;        // --emit: shards (0 = one per run, at most 32)
+  std::string partition;         // --emit slurm: empty = the cluster's default
+  std::string time = "04:00:00"; // --emit slurm: per array task
+  int cpus = 2;                  // --emit slurm: CPUs per array task
+  int jobs = 0;                  // --emit parallel: shards at once (0 = one per core)
+  bool quiet = false;
+};
+int sweep_command(const SweepOptions& options);
+
+struct MergeOptions {
+  std::vector<std::string> dirs;  // output folders of one sweep's shards
+  std::string out_dir;            // default: the first folder
+};
+// Writes results.csv and report.md of a sweep from its shards (runner/sweep_merge.h).
+int merge_command(const MergeOptions& options);
+
 // Threads to use for a request of `requested` (0 = hardware concurrency).
 int resolve_threads(int requested);
 

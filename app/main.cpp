@@ -91,6 +91,29 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--sections", paper.sections, "Which sections: 4.2 4.3 4.4")
       ->check(CLI::IsMember({"4.2", "4.3", "4.4"}));
 
+  SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a sweep file's grid of runs (resumable, shardable)");
+  sweep_cmd->add_option("file", sweep.file, "Sweep file (TOML, docs/SWEEPS.md)")->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder (default: out/<sweep name>); with --emit: write the script there");
+  sweep_cmd->add_option("--threads", sweep.threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->check(CLI::Range(0, 1024));
+  sweep_cmd->add_option("--shard", sweep.shard, "I/N: run only the runs with index % N == I");
+  sweep_cmd->add_option("--emit", sweep.emit, "Print a cluster script instead: slurm or parallel")
+      ->check(CLI::IsMember({"slurm", "parallel"}));
+  sweep_cmd->add_option("--shards", sweep.shards, "--emit: number of shards (default: one per run, at most 32)")
+      ->check(CLI::Range(1, 1000000));
+  sweep_cmd->add_option("--partition", sweep.partition, "--emit slurm: partition (default: the cluster's)");
+  sweep_cmd->add_option("--time", sweep.time, "--emit slurm: time limit per array task (default 04:00:00)");
+  sweep_cmd->add_option("--cpus", sweep.cpus, "--emit slurm: CPUs per array task (default 2)")->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--jobs", sweep.jobs, "--emit parallel: shards at once (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress line");
+
+  MergeOptions merge;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "Combine a sweep's shard outputs into results.csv and report.md");
+  merge_cmd->add_option("dirs", merge.dirs, "Sweep output folders")->required();
+  merge_cmd->add_option("--out", merge.out_dir, "Where to write (default: the first folder)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -119,5 +142,7 @@ int main(int argc, char** argv) {
   if (check_cmd->parsed()) return check_command(check);
   if (render_cmd->parsed()) return render_command(render);
   if (paper_cmd->parsed()) return bench_paper_command(paper);
+  if (sweep_cmd->parsed()) return sweep_command(sweep);
+  if (merge_cmd->parsed()) return merge_command(merge);
   return kExitBadInput;
 }

@@ -1,0 +1,163 @@
+// `satsim sweep` and `satsim merge` (docs/SWEEPS.md): expand a sweep file, run its
+// runs (or a shard of them) resumably, emit cluster scripts, gather shard outputs.
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+#include "runner/output_set.h"
+#include "runner/sweep_emit.h"
+#include "runner/sweep_execution.h"
+#include "runner/sweep_file.h"
+#include "runner/sweep_merge.h"
+#include "runner/sweep_plan.h"
+
+namespace satsim::app {
+namespace {
+
+std::string absolute_text(const std::filesystem::path& p) {
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
+
+std::string self_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("satsim") : p.string();
+}
+
+std::string job_name(const std::string& name) {
+  std::string out = "satsim-";
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_') ? c : '_';
+  return out;
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
+  return buf;
+}
+
+// A progress line with an ETA on stderr, only when stderr is a terminal.
+std::function<void(const runner::SweepProgress&)> progress_line(bool quiet) {
+  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
+  return [](const runner::SweepProgress& p) {
+    const double eta =
+        p.done > 0 ? p.elapsed_s * static_cast<double>(p.pending - p.done) / static_cast<double>(p.done) : 0.0;
+    std::fprintf(stderr, "\r  %zu/%zu runs  %5.1f%%  elapsed %s  eta %s   ", p.done, p.pending,
+                 p.pending > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.pending) : 100.0,
+                 format_duration(p.elapsed_s).c_str(), p.done > 0 ? format_duration(eta).c_str() : "?");
+    if (p.done == p.pending) std::fprintf(stderr, "\n");
+  };
+}
+
+int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::SweepPlan& plan) {
+  runner::EmitOptions e;
+  e.satsim = self_executable();
+  e.sweep_file = absolute_text(o.file);
+  e.out_dir = absolute_text(o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
+                                         : std::filesystem::path(o.out_dir));
+  e.job_name = job_name(spec.name);
+  e.shards = o.shards;
+  e.partition = o.partition;
+  e.time = o.time;
+  e.cpus = o.cpus;
+  e.jobs = o.jobs;
+  const bool slurm = o.emit == "slurm";
+  const std::string text = slurm ? runner::slurm_script(e, plan.runs.size()) : runner::parallel_command(e, plan.runs.size());
+  if (o.out_dir.empty()) {
+    std::printf("%s", text.c_str());
+    return kExitOk;
+  }
+  const auto file = std::filesystem::path(e.out_dir) / (slurm ? "sweep.slurm" : "sweep_parallel.sh");
+  std::filesystem::create_directories(e.out_dir);
+  write_file_atomic(file, text);
+  if (!slurm) std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  std::printf("wrote %s (%zu runs in %zu shards)\n", file.string().c_str(), plan.runs.size(),
+              runner::emit_shards(e, plan.runs.size()));
+  return kExitOk;
+}
+
+void write_tables(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
+  const auto tables = runner::merge_sweep(dirs);
+  runner::OutputSet files;
+  files.add("results.csv", tables.results_csv);
+  files.add("report.md", tables.report_md);
+  files.write_to(out);
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& o) {
+  runner::SweepSpec spec;
+  runner::SweepPlan plan;
+  std::vector<config::GridScenario> scenarios;
+  runner::Shard shard;
+  try {
+    if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
+    spec = runner::read_sweep_file(o.file);
+    plan = runner::expand_sweep(spec);
+    scenarios = runner::load_sweep_scenarios(spec, plan);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  }
+  try {
+    if (!o.emit.empty()) return emit(o, spec, plan);
+    const std::filesystem::path out =
+        o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
+                          : std::filesystem::path(o.out_dir);
+    runner::SweepRunOptions ro;
+    ro.threads = resolve_threads(o.threads);
+    ro.shard = shard;
+    ro.progress = progress_line(o.quiet);
+    const auto s = runner::run_sweep(plan, scenarios, out, ro);
+    std::printf("sweep %s: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",
+                spec.name.c_str(), plan.runs.size(), s.in_shard, shard.index, shard.count, s.skipped, s.ran, s.wall_s,
+                ro.threads);
+    if (s.ran > 0 && s.wall_s > 0)
+      std::printf(" (%.0f runs/h, %.3g M env steps/s)", static_cast<double>(s.ran) * 3600.0 / s.wall_s,
+                  static_cast<double>(s.env_steps) / s.wall_s / 1e6);
+    std::printf("\n");
+    if (shard.count == 1) {
+      write_tables({out}, out);
+      std::printf("wrote %s/results.csv and report.md\n", out.string().c_str());
+    } else {
+      std::printf("when every shard is done: satsim merge %s\n", out.string().c_str());
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "satsim sweep: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int merge_command(const MergeOptions& o) {
+  try {
+    std::vector<std::filesystem::path> dirs(o.dirs.begin(), o.dirs.end());
+    const std::filesystem::path out = o.out_dir.empty() ? dirs.front() : std::filesystem::path(o.out_dir);
+    write_tables(dirs, out);
+    std::printf("wrote %s/results.csv and report.md\n", out.string().c_str());
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "satsim merge: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace satsim::app

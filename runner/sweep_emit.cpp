@@ -1,0 +1,55 @@
+#include "runner/sweep_emit.h"
+
+#include <algorithm>
+
+namespace satsim::runner {
+
+std::string shell_quote(const std::string& text) {
+  const bool safe = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           std::string_view("/._-+:=@%,").find(c) != std::string_view::npos;
+  });
+  if (safe) return text;
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::size_t emit_shards(const EmitOptions& o, std::size_t runs) {
+  const std::size_t want = o.shards > 0 ? o.shards : kDefaultMaxShards;
+  return std::max<std::size_t>(1, std::min(want, runs));
+}
+
+std::string slurm_script(const EmitOptions& o, std::size_t runs) {
+  const std::size_t n = emit_shards(o, runs);
+  const std::string out = shell_quote(o.out_dir);
+  std::string s = "#!/bin/bash\n"
+                  "# " + std::to_string(runs) + " runs in " + std::to_string(n) +
+                  " shards, one array task each. Submit: sbatch THIS_FILE\n"
+                  "# When all tasks are done: " + shell_quote(o.satsim) + " merge " + out + "\n"
+                  "#SBATCH --job-name=" + o.job_name + "\n"
+                  "#SBATCH --array=0-" + std::to_string(n - 1) + "\n"
+                  "#SBATCH --cpus-per-task=" + std::to_string(o.cpus) + "\n"
+                  "#SBATCH --time=" + o.time + "\n";
+  if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
+  // Slurm opens the log before the job runs, so it goes to the submit folder, which exists.
+  s += "#SBATCH --output=" + o.job_name + "-%A_%a.log\n"
+       "set -euo pipefail\n"
+       "exec " + shell_quote(o.satsim) + " sweep " + shell_quote(o.sweep_file) + " --out " + out +
+       " --threads \"${SLURM_CPUS_PER_TASK:-" + std::to_string(o.cpus) + "}\" --shard \"${SLURM_ARRAY_TASK_ID}/" +
+       std::to_string(n) + "\"\n";
+  return s;
+}
+
+std::string parallel_command(const EmitOptions& o, std::size_t runs) {
+  const std::size_t n = emit_shards(o, runs);
+  std::string s = "parallel --halt now,fail=1";
+  if (o.jobs > 0) s += " --jobs " + std::to_string(o.jobs);
+  s += " " + shell_quote(o.satsim) + " sweep " + shell_quote(o.sweep_file) + " --out " + shell_quote(o.out_dir) +
+       " --threads 1 --shard {}/" + std::to_string(n) + " :::";
+  for (std::size_t i = 0; i < n; ++i) s += " " + std::to_string(i);
+  s += " && " + shell_quote(o.satsim) + " merge " + shell_quote(o.out_dir) + "\n";
+  return s;
+}
+
+}  // namespace satsim::runner

@@ -1,0 +1,127 @@
+#include "runner/sweep_execution.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "config/scenario.h"
+#include "core/atomic_file.h"
+#include "runner/gridworld_outputs.h"
+
+namespace satsim::runner {
+
+std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
+  std::string out = "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
+  for (const auto& r : results)
+    for (const auto& w : r.worlds)
+      out += std::string(learner::algorithm_name(r.algorithm)) + ',' + std::to_string(w.world) + ',' +
+             std::to_string(w.obstacles) + ',' + std::to_string(w.shortest_path) + ',' +
+             csv_number(w.steady_path_length) + ',' + csv_number(w.steady_collisions) + ',' +
+             std::to_string(w.convergence_epoch) + '\n';
+  return out;
+}
+
+std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
+  std::string out =
+      "algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
+      "worlds_converged,worlds,env_steps,capped_epochs\n";
+  for (const auto& r : results)
+    out += std::string(learner::algorithm_name(r.algorithm)) + ',' + csv_number(r.steady_path_length) + ',' +
+           csv_number(r.steady_collisions) + ',' + csv_number(r.steady_reached_fraction) + ',' +
+           csv_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
+           std::to_string(r.worlds.size()) + ',' + std::to_string(r.env_steps) + ',' +
+           std::to_string(r.capped_epochs) + '\n';
+  return out;
+}
+
+std::string run_marker(const SweepRun& run, const config::GridScenario& scenario) {
+  const std::string effective = config::effective_scenario_toml(config::ScenarioSpec(scenario));
+  return "run = \"" + run.id + "\"\nscenario = \"" + hex64(fnv1a64(effective)) + "\"\n";
+}
+
+bool run_finished(const std::filesystem::path& run_dir, const std::string& marker) {
+  const auto path = run_dir / "done";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  try {
+    return read_file(path) == marker;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScenario>& scenarios,
+                       const std::filesystem::path& dir, const SweepRunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(dir / "runs");
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+
+  SweepSummary summary;
+  std::vector<std::size_t> pending;
+  std::vector<std::string> markers(plan.runs.size());
+  for (const auto& run : plan.runs) {
+    if (!options.shard.contains(run.index)) continue;
+    ++summary.in_shard;
+    markers[run.index] = run_marker(run, scenarios[run.index]);
+    if (run_finished(dir / "runs" / run.id, markers[run.index]))
+      ++summary.skipped;
+    else
+      pending.push_back(run.index);
+  }
+
+  const int threads = std::max(1, options.threads);
+  const int workers = std::max(1, std::min(threads, static_cast<int>(pending.size())));
+  ExperimentOptions eo;
+  eo.threads = std::max(1, threads / workers);
+
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::uint64_t> steps{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex m;
+  std::condition_variable cv;
+  auto worker = [&] {
+    for (std::size_t k; !failed.load() && (k = next.fetch_add(1)) < pending.size();) {
+      try {
+        const std::size_t i = pending[k];
+        const auto results = run_grid_experiment(scenarios[i], eo);
+        auto files = gridworld_outputs(scenarios[i], results);
+        files.add("sweep_worlds.csv", sweep_worlds_csv(results));
+        files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
+        const auto run_dir = dir / "runs" / plan.runs[i].id;
+        files.write_to(run_dir);
+        write_file_atomic(run_dir / "done", markers[i]);  // last: the run is complete
+        for (const auto& r : results) steps.fetch_add(r.env_steps);
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+      }
+      done.fetch_add(1);
+      cv.notify_one();
+    }
+  };
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
+  {
+    std::unique_lock lock(m);
+    while (done.load() < pending.size() && !failed.load()) {
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+      if (options.progress) options.progress({done.load(), pending.size(), elapsed()});
+    }
+  }
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  if (options.progress) options.progress({pending.size(), pending.size(), elapsed()});
+  summary.ran = pending.size();
+  summary.env_steps = steps.load();
+  summary.wall_s = elapsed();
+  return summary;
+}
+
+}  // namespace satsim::runner

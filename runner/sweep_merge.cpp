@@ -1,0 +1,268 @@
+#include "runner/sweep_merge.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <map>
+
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+#include "runner/statistics.h"
+#include "runner/sweep_plan.h"
+
+namespace satsim::runner {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+// The data rows of a CSV file with `columns` columns (the header is checked by count).
+std::vector<std::vector<std::string>> read_rows(const std::filesystem::path& path, std::size_t columns) {
+  const std::string text = read_file(path);
+  std::vector<std::vector<std::string>> rows;
+  std::size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    const auto end = text.find('\n', pos);
+    const std::string l = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    pos = end == std::string::npos ? text.size() : end + 1;
+    ++line;
+    auto fields = split(l);
+    if (fields.size() != columns)
+      throw InputError({path.string(), line, 1}, "", "expected " + std::to_string(columns) + " columns");
+    if (line > 1) rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+double number(const std::string& text, const std::filesystem::path& path) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw InputError({path.string(), 0, 0}, "", "not a number: '" + text + "'");
+  return v;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// One world of one run, for one algorithm.
+struct Unit {
+  std::uint64_t seed = 0;
+  int world = 0;
+  double path = 0, collisions = 0, convergence = -1;
+};
+
+struct Arm {
+  std::string label;
+  std::vector<Unit> units;
+};
+
+std::string interval(const SampleSummary& s) {
+  if (s.n == 0) return "–";
+  return num(s.mean - s.ci95) + " … " + num(s.mean + s.ci95);
+}
+
+SampleSummary summary_of(const std::vector<Unit>& units, int which) {
+  std::vector<double> xs;
+  for (const auto& u : units) {
+    if (which == 2 && u.convergence < 0) continue;
+    xs.push_back(which == 0 ? u.path : which == 1 ? u.collisions : u.convergence);
+  }
+  return summarize(xs);
+}
+
+bool is_algorithm_key(const std::string& k) { return k == "learner.algorithms" || k == "learner.algorithm"; }
+
+}  // namespace
+
+SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw InputError({"<command line>", 0, 0}, "", "merge needs at least one sweep output folder");
+  const auto plan_file = dirs.front() / "sweep_plan.toml";
+  const std::string plan_text = read_file(plan_file);
+  for (const auto& d : dirs)
+    if (read_file(d / "sweep_plan.toml") != plan_text)
+      throw InputError({(d / "sweep_plan.toml").string(), 0, 0}, "",
+                       "a different sweep than " + plan_file.string() + " (or a different expansion of it)");
+  const SweepPlan plan = read_plan_toml(plan_text, plan_file.string());
+
+  std::vector<std::filesystem::path> run_dirs;
+  std::size_t missing = 0;
+  std::string first_missing;
+  for (const auto& run : plan.runs) {
+    std::filesystem::path found;
+    for (const auto& d : dirs)
+      if (std::filesystem::is_regular_file(d / "runs" / run.id / "done")) {
+        found = d / "runs" / run.id;
+        break;
+      }
+    if (found.empty() && missing++ == 0) first_missing = run.id;
+    run_dirs.push_back(found);
+  }
+  if (missing > 0)
+    throw InputError({plan_file.string(), 0, 0}, "",
+                     std::to_string(missing) + " of " + std::to_string(plan.runs.size()) +
+                         " runs are not finished (first: " + first_missing +
+                         "); run the missing shards (sweeping again resumes)");
+
+  const auto seed_axis = std::find(plan.axes.begin(), plan.axes.end(), "seed") - plan.axes.begin();
+  auto paired = [&](std::size_t a) {
+    return std::find(plan.paired.begin(), plan.paired.end(), plan.axes[a]) != plan.paired.end();
+  };
+
+  // results.csv, and the units grouped by configuration and by paired group.
+  std::string csv = "index,id,replicate,seed";
+  for (const auto& a : plan.axes) csv += "," + csv_field(a);
+  csv += ",algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
+         "worlds_converged,worlds,env_steps,capped_epochs\n";
+  std::vector<std::string> config_order, group_order;
+  std::map<std::string, std::vector<std::string>> config_cells;  // configuration -> its axis values
+  std::map<std::string, Arm> configs;                            // configuration + algorithm -> units
+  std::map<std::string, std::vector<std::string>> config_arms;   // configuration -> arm keys in order
+  std::map<std::string, std::vector<std::string>> group_cells;
+  std::map<std::string, std::vector<std::string>> group_arm_keys;
+  std::map<std::string, Arm> group_arms;
+  for (const auto& run : plan.runs) {
+    const auto& rd = run_dirs[run.index];
+    for (const auto& row : read_rows(rd / "sweep_algorithms.csv", 9)) {
+      csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
+             std::to_string(run.seed);
+      for (const auto& v : run.values) csv += "," + csv_field(v);
+      for (const auto& f : row) csv += "," + f;
+      csv += "\n";
+    }
+    std::string config_key, group_key, arm_extra;
+    std::vector<std::string> cells, gcells;
+    for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+      if (static_cast<std::ptrdiff_t>(a) == seed_axis) continue;
+      config_key += run.values[a] + "\x1f";
+      cells.push_back(run.values[a]);
+      if (paired(a)) {
+        if (!is_algorithm_key(plan.axes[a])) arm_extra += ", " + plan.axes[a] + " = " + run.values[a];
+      } else {
+        group_key += run.values[a] + "\x1f";
+        gcells.push_back(run.values[a]);
+      }
+    }
+    if (!config_cells.count(config_key)) {
+      config_order.push_back(config_key);
+      config_cells[config_key] = cells;
+    }
+    if (!group_cells.count(group_key)) {
+      group_order.push_back(group_key);
+      group_cells[group_key] = gcells;
+    }
+    const auto worlds_file = rd / "sweep_worlds.csv";
+    for (const auto& row : read_rows(worlds_file, 7)) {
+      Unit u{run.seed, static_cast<int>(number(row[1], worlds_file)), number(row[4], worlds_file),
+             number(row[5], worlds_file), number(row[6], worlds_file)};
+      const std::string& algorithm = row[0];
+      const std::string ckey = config_key + "\x1e" + algorithm;
+      if (!configs.count(ckey)) config_arms[config_key].push_back(ckey);
+      configs[ckey].label = algorithm;
+      configs[ckey].units.push_back(u);
+      const std::string gkey = group_key + "\x1e" + algorithm + arm_extra;
+      if (!group_arms.count(gkey)) group_arm_keys[group_key].push_back(gkey);
+      group_arms[gkey].label = algorithm + arm_extra;
+      group_arms[gkey].units.push_back(u);
+    }
+  }
+
+  std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " runs";
+  if (!plan.axes.empty()) {
+    md += " over";
+    for (const auto& a : plan.axes) md += " `" + a + "`" + (&a == &plan.axes.back() ? "" : ",");
+  }
+  md += "; " + std::to_string(plan.seeds) + " seed" + (plan.seeds == 1 ? "" : "s") + " per configuration";
+  if (!plan.paired.empty()) {
+    md += "; paired axes (shared worlds and seeds):";
+    for (const auto& p : plan.paired) md += " `" + p + "`";
+  }
+  md += ".\n\nStatistics are over units: one world of one run, its learners pooled (the steady state and "
+        "convergence epoch of the world's mean learning curve). Columns: mean, sample sd, and the 95 % interval "
+        "of the mean (Student t). Convergence is over the units that converged (`conv n`).\n\n"
+        "## Per configuration\n\n|";
+  std::vector<std::string> shown;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    if (static_cast<std::ptrdiff_t>(a) != seed_axis) shown.push_back(plan.axes[a]);
+  for (const auto& a : shown) md += " " + a + " |";
+  md += " algorithm | n | path length | sd | 95 % interval | collisions | sd | 95 % interval | convergence epoch | "
+        "sd | 95 % interval | conv n |\n|";
+  for (std::size_t i = 0; i < shown.size() + 12; ++i) md += "---|";
+  md += "\n";
+  for (const auto& ck : config_order)
+    for (const auto& key : config_arms[ck]) {
+      const Arm& arm = configs[key];
+      md += "|";
+      for (const auto& c : config_cells[ck]) md += " " + c + " |";
+      md += " " + arm.label + " | " + std::to_string(arm.units.size());
+      for (int w = 0; w < 3; ++w) {
+        const auto s = summary_of(arm.units, w);
+        md += s.n == 0 ? std::string(" | never | – | –") : " | " + num(s.mean) + " | " + num(s.sd) + " | " + interval(s);
+        if (w == 2) md += " | " + std::to_string(s.n);
+      }
+      md += " |\n";
+    }
+
+  md += "\n## Paired comparisons\n\n";
+  bool any = false;
+  std::string table = "|";
+  std::vector<std::string> gshown;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    if (static_cast<std::ptrdiff_t>(a) != seed_axis && !paired(a)) gshown.push_back(plan.axes[a]);
+  for (const auto& a : gshown) table += " " + a + " |";
+  table += " difference | n | Δ collisions | sd | 95 % interval | Δ convergence epoch | sd | 95 % interval | "
+           "conv n | Δ path length | 95 % interval |\n|";
+  for (std::size_t i = 0; i < gshown.size() + 11; ++i) table += "---|";
+  table += "\n";
+  for (const auto& gk : group_order) {
+    const auto& keys = group_arm_keys[gk];
+    if (keys.size() < 2) continue;
+    const Arm& ref = group_arms[keys.front()];
+    std::map<std::pair<std::uint64_t, int>, const Unit*> by_unit;
+    for (const auto& u : ref.units) by_unit[{u.seed, u.world}] = &u;
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+      const Arm& arm = group_arms[keys[k]];
+      std::vector<double> dc, dp, dv;
+      for (const auto& u : arm.units) {
+        const auto it = by_unit.find({u.seed, u.world});
+        if (it == by_unit.end()) continue;
+        dc.push_back(u.collisions - it->second->collisions);
+        dp.push_back(u.path - it->second->path);
+        if (u.convergence >= 0 && it->second->convergence >= 0) dv.push_back(u.convergence - it->second->convergence);
+      }
+      if (dc.empty()) continue;
+      any = true;
+      const auto c = summarize(dc), p = summarize(dp), v = summarize(dv);
+      table += "|";
+      for (const auto& cell : group_cells[gk]) table += " " + cell + " |";
+      table += " " + arm.label + " − " + ref.label + " | " + std::to_string(c.n) + " | " + num(c.mean) + " | " +
+               num(c.sd) + " | " + interval(c) + " | " + (v.n ? num(v.mean) : "–") + " | " + (v.n ? num(v.sd) : "–") +
+               " | " + interval(v) + " | " + std::to_string(v.n) + " | " + num(p.mean) + " | " + interval(p) + " |\n";
+    }
+  }
+  md += any ? "Each arm against the first of its configuration, on units that share seed and world "
+              "(Δ = arm − first; a negative Δ collisions means fewer collisions).\n\n" + table
+            : std::string("None: no configuration has two arms that share seeds and worlds.\n");
+  return {csv, md};
+}
+
+}  // namespace satsim::runner
