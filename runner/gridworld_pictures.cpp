@@ -46,26 +46,36 @@ std::string panel_title(learner::Algorithm a, const char* what) {
   return std::string(learner::algorithm_name(a)) + ": " + what;
 }
 
-// Heat of one table kind in picture order; obstacle cells (never entered) take the
-// smallest other value so they do not stretch the colour bar.
+// Heat of one table kind in picture order. The colour range is that of the cells the agent
+// acts in: obstacles, hazards and the goal keep their initial values (never updated), so
+// obstacles take the smallest value and hazards and the goal are clamped into the range.
 render::GridPicture heat_picture(const grid::GridMap& map, const std::string& title, const std::string& heat_title,
                                  const std::function<learner::ActionValues(std::uint32_t)>& row) {
   render::GridPicture pic = world_picture(map);
   pic.title = title;
   pic.heat_title = heat_title;
   pic.heat.assign(4 * pic.cells.size(), 0.0);
-  std::optional<double> lowest;
+  auto acts_in = [&](std::uint32_t i) {
+    const grid::Cell c = map.cell(i);
+    return c != grid::Cell::Obstacle && c != grid::Cell::Hazard && c != grid::Cell::Goal;
+  };
+  std::optional<double> lo, hi;
   for (std::uint32_t i = 0; i < map.num_cells(); ++i) {
-    if (map.cell(i) == grid::Cell::Obstacle) continue;
+    if (!acts_in(i)) continue;
     const learner::ActionValues v = row(i);
     for (std::size_t a = 0; a < 4; ++a) {
-      pic.heat[4 * picture_index(map, i) + a] = v[a];
-      lowest = lowest ? std::min(*lowest, v[a]) : v[a];
+      lo = lo ? std::min(*lo, v[a]) : v[a];
+      hi = hi ? std::max(*hi, v[a]) : v[a];
     }
   }
-  for (std::uint32_t i = 0; i < map.num_cells(); ++i)
-    if (map.cell(i) == grid::Cell::Obstacle)
-      for (std::size_t a = 0; a < 4; ++a) pic.heat[4 * picture_index(map, i) + a] = lowest.value_or(0.0);
+  for (std::uint32_t i = 0; i < map.num_cells(); ++i) {
+    const learner::ActionValues v = row(i);
+    for (std::size_t a = 0; a < 4; ++a) {
+      double& h = pic.heat[4 * picture_index(map, i) + a];
+      if (acts_in(i) || !lo) h = v[a];
+      else h = map.cell(i) == grid::Cell::Obstacle ? *lo : std::clamp(v[a], *lo, *hi);
+    }
+  }
   return pic;
 }
 

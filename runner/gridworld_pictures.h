@@ -9,7 +9,9 @@
 //       cell (the wedge toward North is the value of North, and so on): two panels side
 //       by side, mu_A (normalised G) left and mu_R (normalised L) right, for satisficing
 //       and normalized_softmax; one panel of Q for the Q-learners. Each panel has its own
-//       colour bar, spanning that panel's smallest to largest value over non-obstacle cells.
+//       colour bar, spanning that panel's smallest to largest value over the cells the agent
+//       acts in (obstacles, hazards and the goal keep their initial values and are clamped
+//       into that range).
 // They show learner 0 of world 0 (AlgorithmResult::tables[0]); an algorithm without
 // saved tables ([output] tables = "none") gets no pictures. The trial is replayed with
 // the seed picture_trial_seed(scenario seed), the same for every algorithm, so the

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "config/scenario.h"
@@ -192,6 +194,25 @@ TEST(GridworldPictures, ValuesHaveTwoPanelsForGainLossAndOneForQ) {
   ASSERT_EQ(panels.size(), 2u);
   EXPECT_EQ(panels[0].heat_title, "μA");
   EXPECT_EQ(panels[1].heat_title, "μR");
+}
+
+TEST(GridworldPictures, HeatRangeIsThatOfTheCellsTheAgentActsIn) {
+  const grid::GridMap m = figure1_map();
+  learner::Tables q = shortest_path_q(m);  // values 0 and 1 where the agent acts
+  for (std::uint32_t a = 0; a < 4; ++a) {
+    q.q(m.goal, a) = 10.0;                 // never updated in a run; must not stretch the scale
+    q.q(m.index(4, 0), a) = -5.0;          // an obstacle
+  }
+  q.q(m.goal, grid::South) = -3.0;
+  const auto panels = value_pictures(learner::Algorithm::Greedy, q, m);
+  ASSERT_EQ(panels.size(), 1u);
+  const auto& h = panels[0].heat;
+  EXPECT_EQ(*std::min_element(h.begin(), h.end()), 0.0);
+  EXPECT_EQ(*std::max_element(h.begin(), h.end()), 1.0);
+  EXPECT_EQ(h[4 * (2 * 6 + 5) + grid::North], 1.0);  // the goal, clamped
+  EXPECT_EQ(h[4 * (2 * 6 + 5) + grid::South], 0.0);
+  EXPECT_EQ(h[4 * (3 * 6 + 4) + grid::East], 0.0);   // the obstacle: the lowest value
+  EXPECT_EQ(h[4 * (3 * 6 + 0) + grid::East], 1.0);   // the start: its own value
 }
 
 TEST(GridworldPictures, RendererIsAvailableHere) {
