@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -177,6 +178,20 @@ TEST(GridworldPictures, SameBytesOnOneAndTwoThreadsAndTwice) {
   EXPECT_TRUE(a == b);
   const auto results = run_grid_experiment(s, one);
   EXPECT_TRUE(gridworld_pictures(s, results) == gridworld_pictures(s, results));
+}
+
+TEST(GridworldPictures, SameBytesWhenDrawnOnTwoThreadsAtOnce) {
+  // Sweeps write the outputs of several runs at once: each drawing has its own context.
+  const config::GridScenario s = figure1({{"learner.algorithms", "[\"satisficing\", \"softmax\"]"}});
+  const auto results = run_grid_experiment(s, {});
+  const auto serial = gridworld_pictures(s, results);
+  std::map<std::string, std::string> a, b;
+  std::thread ta([&] { a = gridworld_pictures(s, results); });
+  std::thread tb([&] { b = gridworld_pictures(s, results); });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(a == serial);
+  EXPECT_TRUE(b == serial);
 }
 
 TEST(GridworldPictures, ValuesHaveTwoPanelsForGainLossAndOneForQ) {
