@@ -19,3 +19,7 @@ target_link_libraries(sim_bench PRIVATE satsim_car benchmark::benchmark satsim_w
 add_executable(gridworld_bench gridworld_bench.cpp)
 target_link_libraries(gridworld_bench PRIVATE satsim_runner benchmark::benchmark satsim_warnings)
 target_compile_definitions(gridworld_bench PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# optimal_policy: value-iteration reference of a map's reward-optimal policy (owner: runner).
+add_executable(optimal_policy optimal_policy.cpp)
+target_link_libraries(optimal_policy PRIVATE satsim_gridworld satsim_warnings)
