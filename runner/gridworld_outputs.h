@@ -4,6 +4,7 @@
 //   worlds.csv     a row per algorithm and world: steady state and convergence epoch
 //   summary.json   one object per algorithm (see gridworld_summary_json)
 //   tables/*.tables  learned tables (learner/table_io.h format)
+//   pictures/*.png   policy arrows with a test trial, and value heat maps (runner/gridworld_pictures.h)
 //   scenario.toml  the effective scenario: running it alone repeats the run
 
 #include <string>
