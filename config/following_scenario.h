@@ -61,7 +61,7 @@ struct PhaseSpec {
   double test_duration_s = 600.0;      // Section 5.2: two 10-minute segments per subject
   int subjects = 12;                   // Section 5.2: twelve test subjects
   bool subjects_distracted = true;     // the secondary (math) task during testing
-  bool common_seeds = false;           // both segments of a subject see the same lead and noise draws
+  bool common_seeds = true;            // both segments of a subject see the same lead and noise draws
   std::string policy_file;             // absolute path of a saved table file: test it instead of training
 };
 

@@ -11,7 +11,7 @@
 // (derive_named_seed(root, "order", i)). Segment seeds: driver noise and glances from
 // derive_named_seed(driver seed, "segment", k), the lead's random braking from
 // derive_named_seed(root, "lead_segment", 2 i + k), k = the segment's position (0 first,
-// 1 second), or k = 0 for both when phases.test.common_seeds. Subjects run on worker
+// 1 second), or k = 0 for both when phases.test.common_seeds (the default). Subjects run on worker
 // threads and are reduced in index order: any thread count gives the same bytes.
 
 #include <array>

@@ -38,6 +38,7 @@ TEST(FollowingScenario, DefaultsAreSection5s) {
   EXPECT_EQ(s.phases.test_duration_s, 600.0);
   EXPECT_EQ(s.phases.subjects, 12);
   EXPECT_TRUE(s.phases.subjects_distracted);
+  EXPECT_TRUE(s.phases.common_seeds);
   EXPECT_EQ(s.danger_headway_s, 0.7);
   EXPECT_EQ(s.world.dt_s, 1.0 / 120.0);
   EXPECT_EQ(s.world.on_collision, car::CollisionResponse::ResetGap);
