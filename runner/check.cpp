@@ -270,6 +270,9 @@ ScenarioCheck check_scenario(const std::filesystem::path& file, const CheckOptio
     const config::LoadedScenario loaded = config::load_scenario(file);
     const config::Expectations ex = std::visit([](const auto& s) { return expectations_of(s); }, loaded.spec);
     check.name = std::visit([](const auto& s) { return s.name; }, loaded.spec);
+    // A file with nothing to check would pass silently, which is never what was meant.
+    if (ex.empty())
+      throw InputError({check.file, 0, 0}, "expectations", "nothing to check (no [expectations] table)");
     dir = make_temp_dir();
     run_into(loaded.spec, options.threads, dir);
     const std::string summary = read_file(dir / "summary.json");

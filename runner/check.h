@@ -5,8 +5,8 @@
 // A run goes into a fresh temporary folder, exactly as `satsim run` writes it; the
 // bands read its summary.json and the hashes its files' bytes, then the folder is
 // removed. Outcomes: every row passed (exit 0), a band or hash failed (exit 1), or the
-// input was bad — a scenario that does not load, a metric path that summary.json
-// lacks, a hash of a file the run did not write (exit 2).
+// input was bad — a scenario that does not load or has no [expectations], a metric
+// path that summary.json lacks, a hash of a file the run did not write (exit 2).
 
 #include <filesystem>
 #include <map>

@@ -2,6 +2,8 @@
 // of expected hashes.
 #include "runner/check.h"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
@@ -111,6 +113,45 @@ TEST(Check, ExitCodesAndJunit) {
   const std::string table = format_check_table({pass, fail});
   EXPECT_NE(table.find("b<c>.toml  n       <= 1      2         FAIL  outside the band"), std::string::npos) << table;
   EXPECT_NE(table.find("1 of 2 scenarios passed"), std::string::npos);
+}
+
+// A tiny scenario in a temporary folder: the Figure 1 map, 2 learners, 20 epochs.
+std::filesystem::path write_scenario(const std::string& name, const std::string& expectations) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "check_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / name;
+  write_file_atomic(file, "mode = \"gridworld\"\nname = \"tiny\"\nseed = 3\n[world]\nmap = \"" SATSIM_SOURCE_DIR
+                          "/scenarios/maps/figure1.txt\"\n[experiment]\nlearners = 2\nepochs = 20\ntest_every = 10\n"
+                          "[output]\ntables = \"none\"\n" +
+                              expectations);
+  return file;
+}
+
+TEST(Check, AFileWithoutExpectationsIsBadInput) {
+  const ScenarioCheck c = check_scenario(write_scenario("none.toml", ""), {});
+  EXPECT_NE(c.error.find("expectations: nothing to check (no [expectations] table)"), std::string::npos) << c.error;
+  EXPECT_EQ(check_exit_code({c}), 2);
+}
+
+TEST(Check, UpdateRewritesAWrongHashAndThenPasses) {
+  const auto file = write_scenario("update.toml",
+                                   "[expectations]\nepochs = { equals = 20 }\n[expectations.hashes]\n"
+                                   "\"curve.csv\" = \"0000000000000000\"  # keep me\n");
+  const ScenarioCheck before = check_scenario(file, {});
+  ASSERT_EQ(before.rows.size(), 2u) << before.error;
+  EXPECT_EQ(before.rows[0].status, CheckStatus::Pass);
+  EXPECT_EQ(before.rows[1].status, CheckStatus::Fail);
+  EXPECT_EQ(check_exit_code({before}), 1);
+  CheckOptions update;
+  update.update = true;
+  const ScenarioCheck updated = check_scenario(file, update);
+  EXPECT_TRUE(updated.rewritten);
+  EXPECT_EQ(updated.rows[1].status, CheckStatus::Updated);
+  const std::string text = read_file(file);
+  EXPECT_NE(text.find("\"curve.csv\" = \"" + before.rows[1].measured + "\"  # keep me\n"), std::string::npos) << text;
+  const ScenarioCheck after = check_scenario(file, {});
+  EXPECT_TRUE(after.passed());
+  EXPECT_EQ(after.rows[1].measured, before.rows[1].measured);  // the run is deterministic
 }
 
 }  // namespace

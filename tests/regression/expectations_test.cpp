@@ -67,17 +67,20 @@ TEST(Expectations, BandsAreInclusiveAndRejectNonFinite) {
 }
 
 TEST(Expectations, BadTablesNameFileLineAndKey) {
-  EXPECT_EQ(error_of("[expectations]\na = { min = 0, maximum = 1 }\n"), "s.toml:2:26: expectations.a.maximum: unknown key");
+  EXPECT_EQ(error_of("[expectations]\na = { min = 0, maximum = 1 }\n"),
+            "s.toml:2:26: expectations.a.maximum: unknown key");
   EXPECT_EQ(error_of("[expectations]\na = {}\n"), "s.toml:2:5: expectations.a: a band needs min, max or equals");
   EXPECT_EQ(error_of("[expectations]\na = { min = 3, max = 1 }\n"),
             "s.toml:2:22: expectations.a.max: must not be below min (3)");
   EXPECT_EQ(error_of("[expectations]\na = { equals = 1, max = 1 }\n"),
             "s.toml:2:16: expectations.a.equals: give equals or min/max, not both");
-  EXPECT_EQ(error_of("[expectations]\na = { max = nan }\n"), "s.toml:2:13: expectations.a.max: must be a finite number, got nan");
+  EXPECT_EQ(error_of("[expectations]\na = { max = nan }\n"),
+            "s.toml:2:13: expectations.a.max: must be a finite number, got nan");
   EXPECT_EQ(error_of("[expectations]\na = 3\n"),
             "s.toml:2:5: expectations.a: must be a band such as { min = 0, max = 2 } or { equals = 0 }");
   EXPECT_EQ(error_of("[expectations.hashes]\n\"curve.csv\" = \"12\"\n"),
-            "s.toml:2:15: expectations.hashes.curve.csv: must be 16 lower-case hex digits (hex64 of fnv1a64), got '12'");
+            "s.toml:2:15: expectations.hashes.curve.csv: must be 16 lower-case hex digits (hex64 of fnv1a64), "
+            "got '12'");
   EXPECT_EQ(error_of("[expectations.hashes]\n\"../x\" = \"0123456789abcdef\"\n"),
             "s.toml:2:10: expectations.hashes.../x: must name a file inside the output folder, got '../x'");
 }
