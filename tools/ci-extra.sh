@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# CI stages after tools/test.sh (.ci/run calls both):
+#   1. a second build with AddressSanitizer + UBSan (SATSIM_SANITIZE) running the unit
+#      tests and the bad-input catalogue (the regression runs are left to the Release build);
+#   2. the libFuzzer targets, SATSIM_FUZZ_SECONDS each (default 60), via tools/fuzz.sh.
+# Each stage prints its wall time.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+fuzz_seconds="${SATSIM_FUZZ_SECONDS:-60}"
+
+stage() {
+  local name="$1"; shift
+  local start=$SECONDS
+  "$@"
+  echo "ci stage '$name': $((SECONDS - start)) s"
+}
+
+sanitized_tests() {
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_SANITIZE=ON -DSATSIM_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-asan -j"$jobs"
+  # halt_on_error: a UB report fails the test that triggered it.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^regression'
+}
+
+stage "asan+ubsan build and unit tests" sanitized_tests
+stage "fuzzers (${fuzz_seconds} s each)" tools/fuzz.sh "$fuzz_seconds"
