@@ -109,8 +109,8 @@ std::string following_summary_json(const config::FollowingScenario& s, const Fol
   j["wilcoxon_p"] = r.wilcoxon.p_two_sided;
   j["wilcoxon_exact"] = r.wilcoxon.exact;
   j["subjects_better"] = better;
-  j["collisions_haptic"] = haptic.collisions;
-  j["collisions_passive"] = passive.collisions;
+  j["collisions_haptic"] = static_cast<std::uint64_t>(haptic.collisions);
+  j["collisions_passive"] = static_cast<std::uint64_t>(passive.collisions);
   j["workload_haptic"] = haptic.mean(haptic.effort);
   j["workload_passive"] = passive.mean(passive.effort);
   j["reversal_rate_haptic"] = haptic.mean(haptic.reversal);
