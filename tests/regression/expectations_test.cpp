@@ -1,8 +1,11 @@
 // config/expectations.h: the [expectations] table read strictly, and written back.
 #include "config/expectations.h"
 
+#include <sstream>
+
 #include <gtest/gtest.h>
 
+#include "config/scenario.h"
 #include "core/input_error.h"
 
 namespace satsim::config {
@@ -98,6 +101,19 @@ TEST(Expectations, ToTomlReadsBackTheSame) {
   std::ostringstream ss;
   ss << root;
   EXPECT_EQ(read(ss.str()), e);
+}
+
+TEST(Expectations, GridScenarioCarriesThemIntoTheEffectiveScenario) {
+  const std::string text =
+      "mode = \"gridworld\"\n[world]\nmap_text = \"S.G\"\n"
+      "[expectations]\n\"algorithms.satisficing.steady_collisions\" = { max = 2 }\n"
+      "[expectations.hashes]\n\"curve.csv\" = \"0123456789abcdef\"\n";
+  const LoadedScenario first = load_scenario_text(text, "s.toml", ".");
+  const auto& grid = std::get<GridScenario>(first.spec);
+  ASSERT_EQ(grid.expectations.bands.size(), 1u);
+  EXPECT_EQ(*grid.expectations.bands[0].max, 2.0);
+  const LoadedScenario again = load_scenario_text(effective_scenario_toml(first.spec), "effective.toml", ".");
+  EXPECT_EQ(std::get<GridScenario>(again.spec).expectations, grid.expectations);
 }
 
 }  // namespace
