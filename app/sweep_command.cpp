@@ -80,7 +80,7 @@ int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::Swe
   }
   const auto file = std::filesystem::path(e.out_dir) / (slurm ? "sweep.slurm" : "sweep_parallel.sh");
   std::filesystem::create_directories(e.out_dir);
-  write_file_atomic(file, text);
+  write_file_atomic(file, slurm ? text : "#!/bin/sh\n" + text);
   if (!slurm) std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
   std::printf("wrote %s (%zu runs in %zu shards)\n", file.string().c_str(), plan.runs.size(),
               runner::emit_shards(e, plan.runs.size()));

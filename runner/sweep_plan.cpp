@@ -49,7 +49,7 @@ const InputLocation* origin(const SweepSpec& spec, const SweepRun& run, const st
   auto covers = [&](const std::string& k) {
     return key == k || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0;
   };
-  for (std::size_t a = 0; a < spec.axes.size(); ++a)
+  for (std::size_t a = 0; a < spec.axes.size() && a < run.values.size(); ++a)
     if (covers(spec.axes[a].key))
       for (const auto& v : spec.axes[a].values)
         if (v.text == run.values[a]) return &v.where;
@@ -77,7 +77,14 @@ SweepPlan expand_sweep(const SweepSpec& spec) {
   const bool seed_axis = std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == "seed"; });
   std::uint64_t base_seed = 0;
   if (!seed_axis) {
-    const auto base = config::load_scenario(spec.base, fixed);
+    config::LoadedScenario base;
+    try {
+      base = config::load_scenario(spec.base, fixed);
+    } catch (const InputError& e) {
+      if (e.where().file != kCommandLine) throw;
+      const InputLocation* where = origin(spec, SweepRun{}, e.key());
+      throw InputError(where != nullptr ? *where : InputLocation{spec.file, 0, 0}, e.key(), e.detail());
+    }
     const auto* grid = std::get_if<config::GridScenario>(&base.spec);
     if (grid == nullptr) throw InputError({spec.file, 0, 0}, "base", "sweeps run gridworld scenarios only");
     base_seed = grid->seed;

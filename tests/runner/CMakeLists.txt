@@ -13,3 +13,6 @@ set_tests_properties(satsim_render_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
 add_test(NAME satsim_gridworld_pictures_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/gridworld_pictures_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/gridworld_pictures_cli)
+# Sweeps: sweep files, expansion, shards, resume, merge, emitters (docs/SWEEPS.md).
+satsim_add_test(sweep_test SOURCES sweep_file_test.cpp sweep_plan_test.cpp sweep_execution_test.cpp sweep_emit_test.cpp
+  LIBS satsim_runner)

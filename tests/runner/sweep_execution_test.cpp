@@ -1,0 +1,138 @@
+// Running sweeps: shards merged equal an unsharded run byte for byte (on any thread
+// count), finished runs are not run again, an incomplete sweep does not merge.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "core/atomic_file.h"
+#include "runner/sweep_execution.h"
+#include "runner/sweep_merge.h"
+
+namespace satsim::runner {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kTiny = std::string(SATSIM_SOURCE_DIR) + "/scenarios/sweeps/tiny.toml";
+
+struct Tiny {
+  SweepSpec spec = read_sweep_file(kTiny);
+  SweepPlan plan = expand_sweep(spec);
+  std::vector<config::GridScenario> scenarios = load_sweep_scenarios(spec, plan);
+
+  SweepSummary run(const fs::path& dir, int threads, Shard shard = {}) {
+    SweepRunOptions o;
+    o.threads = threads;
+    o.shard = shard;
+    return run_sweep(plan, scenarios, dir, o);
+  }
+};
+
+// Every folder of this test binary, removed when it exits.
+struct TempRoot {
+  fs::path path = fs::temp_directory_path() / ("satsim_sweep_test_" + std::to_string(::getpid()));
+  ~TempRoot() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+const TempRoot kRoot;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = kRoot.path / name;
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(SweepExecution, ThreeShardsMergedEqualTheUnshardedRun) {
+  Tiny t;
+  const fs::path whole = fresh_dir("whole"), shared = fresh_dir("shared");
+  const SweepSummary s = t.run(whole, 2);
+  EXPECT_EQ(s.in_shard, 16u);
+  EXPECT_EQ(s.ran, 16u);
+  EXPECT_GT(s.env_steps, 0u);
+  const SweepTables expected = merge_sweep({whole});
+  std::vector<fs::path> separate;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const SweepSummary si = t.run(shared, 1, {i, 3});  // three shards in one folder
+    EXPECT_EQ(si.ran, i == 0 ? 6u : 5u);
+    separate.push_back(fresh_dir("shard" + std::to_string(i)));
+    t.run(separate.back(), 2, {i, 3});                 // and in three folders
+  }
+  const SweepTables one_folder = merge_sweep({shared});
+  const SweepTables three_folders = merge_sweep(separate);
+  EXPECT_EQ(one_folder.results_csv, expected.results_csv);
+  EXPECT_EQ(one_folder.report_md, expected.report_md);
+  EXPECT_EQ(three_folders.results_csv, expected.results_csv);
+  EXPECT_EQ(three_folders.report_md, expected.report_md);
+  // Each run's own files are the same bytes too, whatever shard and thread count made them.
+  for (const auto& r : t.plan.runs)
+    EXPECT_EQ(read_file(whole / "runs" / r.id / "curve.csv"), read_file(shared / "runs" / r.id / "curve.csv"));
+
+  // One row per run and algorithm; the replicate and seed columns come from the plan.
+  const std::string& csv = expected.results_csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 17);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "index,id,replicate,seed,world.rc,world.random.obstacles,learner.algorithms,algorithm,steady_path_length,"
+            "steady_collisions,steady_reached_fraction,convergence_epoch_mean,worlds_converged,worlds,env_steps,"
+            "capped_epochs");
+  EXPECT_NE(csv.find("\n2,r0002-"), std::string::npos);
+  EXPECT_NE(csv.find(",0.6,2,\"[\"\"softmax\"\"]\",softmax,"), std::string::npos);
+  // The report pairs the algorithm arms, which share worlds and seeds: 4 configurations x 2 seeds x 2 worlds.
+  EXPECT_NE(expected.report_md.find("| 0.6 | 2 | softmax − satisficing | 4 |"), std::string::npos);
+  EXPECT_NE(expected.report_md.find("| 0.99 | 6 | [\"softmax\"] | softmax | 4 |"), std::string::npos);
+}
+
+TEST(SweepExecution, FinishedRunsAreNotRunAgain) {
+  Tiny t;
+  const fs::path dir = fresh_dir("resume");
+  EXPECT_EQ(t.run(dir, 2, {0, 2}).ran, 8u);
+  const SweepSummary second = t.run(dir, 2);
+  EXPECT_EQ(second.skipped, 8u);
+  EXPECT_EQ(second.ran, 8u);
+
+  // A finished run is recognised by its marker: its files are left alone ...
+  const fs::path run0 = dir / "runs" / t.plan.runs[0].id;
+  write_file_atomic(run0 / "curve.csv", "left alone\n");
+  const SweepSummary third = t.run(dir, 2);
+  EXPECT_EQ(third.skipped, 16u);
+  EXPECT_EQ(third.ran, 0u);
+  EXPECT_EQ(read_file(run0 / "curve.csv"), "left alone\n");
+  // ... and a run without it (interrupted before the marker) or with a stale one runs again.
+  fs::remove(run0 / "done");
+  write_file_atomic(dir / "runs" / t.plan.runs[1].id / "done", "run = \"x\"\n");
+  const SweepSummary fourth = t.run(dir, 1);
+  EXPECT_EQ(fourth.ran, 2u);
+  EXPECT_NE(read_file(run0 / "curve.csv"), "left alone\n");
+  EXPECT_EQ(read_file(run0 / "done"), run_marker(t.plan.runs[0], t.scenarios[0]));
+  EXPECT_EQ(run_marker(t.plan.runs[0], t.scenarios[0]).substr(0, 22), "run = \"r0000-1eaae198\"");
+}
+
+TEST(SweepExecution, AnIncompleteOrForeignSweepDoesNotMerge) {
+  Tiny t;
+  const fs::path dir = fresh_dir("incomplete");
+  t.run(dir, 2, {1, 3});
+  try {
+    merge_sweep({dir});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "sweep_plan.toml").string() +
+                                         ": 11 of 16 runs are not finished (first: r0000-1eaae198); run the missing "
+                                         "shards (sweeping again resumes)");
+  }
+  const fs::path other = fresh_dir("other");
+  fs::create_directories(other);
+  write_file_atomic(other / "sweep_plan.toml", "name = \"other\"\n");
+  try {
+    merge_sweep({dir, other});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (other / "sweep_plan.toml").string() + ": a different sweep than " +
+                                         (dir / "sweep_plan.toml").string() + " (or a different expansion of it)");
+  }
+}
+
+}  // namespace
+}  // namespace satsim::runner
