@@ -160,6 +160,43 @@ TEST_F(FollowingRun, SavedPolicyFileReproducesTheTest) {
   std::filesystem::remove_all(dir);
 }
 
+// Hard lead braking behind a close, slow, distracted trainer: collisions happen in training,
+// each one ends its decision with the penalty, and the scene goes on 30 m behind the lead.
+TEST(FollowingTraining, EveryCollisionEndsAPenalisedDecision) {
+  const auto s = load(R"(mode = "car_following"
+seed = 5
+[simulation]
+train_duration_s = 120
+[lead.random_braking]
+interval_min_s = 4
+interval_max_s = 8
+decel_min_mps2 = 7
+decel_max_mps2 = 8
+duration_min_s = 3
+duration_max_s = 4
+[drivers.population]
+time_headway_s = [0.8, 0.8]
+reaction_delay_s = [1.3, 1.3]
+[phases]
+run = "train"
+[phases.train]
+distracted = true
+[output]
+log_rate_hz = 0
+)");
+  const TrainingResult t = train_pedal(s, following_population(s)[0]);
+  EXPECT_EQ(t.metrics.collisions, 2u);
+  EXPECT_EQ(t.penalised_decisions, t.metrics.collisions);
+  const auto rows = car::parse_step_csv(t.log_csv, "train");
+  std::size_t contact_rows = 0;
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    if (rows[i].collision == 0) continue;
+    ++contact_rows;
+    EXPECT_NEAR(rows[i + 1].gap_m, 30.0, 1.0);  // reset_gap_m
+  }
+  EXPECT_EQ(contact_rows, 2u);
+}
+
 TEST(FollowingRunErrors, PolicyFileMustBeACarFollowingTable) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "satsim_following_bad_policy";
   std::filesystem::create_directories(dir);
