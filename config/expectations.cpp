@@ -23,6 +23,25 @@ std::string join(const std::string& prefix, const std::string& key) {
   return out;
 }
 
+// Metric paths and file names are plain words: summary.json keys and algorithm names are,
+// and toml++ writes a key holding a control character back unescaped (invalid TOML).
+bool is_plain_name(const std::string& name, bool allow_slash) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.' || (allow_slash && c == '/');
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// Located at the key when it prints on one line, else at its table (the error stays one line).
+[[noreturn]] void reject_name(const Section& s, const std::string& key, const std::string& message) {
+  for (char c : key)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) s.fail_here(message + " (a key holds a control character)");
+  s.fail(key, message);
+}
+
 bool is_band_table(const toml::table& t) {
   return t.contains("min") || t.contains("max") || t.contains("equals") || t.contains("tolerance") || t.empty();
 }
@@ -50,6 +69,7 @@ void read_bands(Section& s, const toml::table& t, const std::string& prefix, Exp
     const std::string key(k.str());
     if (prefix.empty() && key == "hashes") continue;
     const std::string metric = join(prefix, key);
+    if (!is_plain_name(key, false)) reject_name(s, key, "a metric path holds only letters, digits, '_', '-' and '.'");
     if (!node.is_table()) s.fail(key, "must be a band such as { min = 0, max = 2 } or { equals = 0 }");
     Section child = *s.section(key);
     if (is_band_table(*node.as_table())) {
@@ -74,6 +94,8 @@ void read_hashes(Section& s, const toml::table& t, const std::string& prefix, Ex
   for (const auto& [k, node] : t) {
     const std::string key(k.str());
     const std::string file = join(prefix, key);
+    if (!is_plain_name(key, true))
+      reject_name(s, key, "an output file name holds only letters, digits, '_', '-', '.' and '/'");
     if (node.is_table()) {
       Section child = *s.section(key);
       read_hashes(child, *node.as_table(), file, out);

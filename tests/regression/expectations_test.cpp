@@ -84,6 +84,11 @@ TEST(Expectations, BadTablesNameFileLineAndKey) {
   EXPECT_EQ(error_of("[expectations.hashes]\n\"curve.csv\" = \"12\"\n"),
             "s.toml:2:15: expectations.hashes.curve.csv: must be 16 lower-case hex digits (hex64 of fnv1a64), "
             "got '12'");
+  EXPECT_EQ(error_of("[expectations]\n\"a b\" = { max = 1 }\n"),
+            "s.toml:2:9: expectations.a b: a metric path holds only letters, digits, '_', '-' and '.'");
+  EXPECT_EQ(error_of("[expectations]\n\"a\\nb\" = { max = 1 }\n"),
+            "s.toml:1:1: expectations: a metric path holds only letters, digits, '_', '-' and '.' (a key holds a "
+            "control character)");
   EXPECT_EQ(error_of("[expectations.hashes]\n\"../x\" = \"0123456789abcdef\"\n"),
             "s.toml:2:10: expectations.hashes.../x: must name a file inside the output folder, got '../x'");
 }
