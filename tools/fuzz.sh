@@ -35,7 +35,7 @@ for target in scenario_fuzz map_fuzz; do
   # -timeout: one input taking 10 s is a hang; -rss_limit_mb: 2 GB is a runaway allocation.
   if ! UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
        "$build/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
-       -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" >"$log" 2>&1; then
+       -dict="fuzz/${target%_fuzz}.dict" -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" >"$log" 2>&1; then
     echo "$target: FAILED, see $log and $build/artifacts/"
     tail -n 40 "$log"
     status=1
