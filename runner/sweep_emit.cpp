@@ -45,9 +45,9 @@ std::string parallel_command(const EmitOptions& o, std::size_t runs) {
   const std::size_t n = emit_shards(o, runs);
   std::string s = "parallel --halt now,fail=1";
   if (o.jobs > 0) s += " --jobs " + std::to_string(o.jobs);
-  s += " " + shell_quote(o.satsim) + " sweep " + shell_quote(o.sweep_file) + " --out " + shell_quote(o.out_dir) +
+  (s += ' ') += shell_quote(o.satsim) + " sweep " + shell_quote(o.sweep_file) + " --out " + shell_quote(o.out_dir) +
        " --threads 1 --shard {}/" + std::to_string(n) + " :::";
-  for (std::size_t i = 0; i < n; ++i) s += " " + std::to_string(i);
+  for (std::size_t i = 0; i < n; ++i) (s += ' ') += std::to_string(i);
   s += " && " + shell_quote(o.satsim) + " merge " + shell_quote(o.out_dir) + "\n";
   return s;
 }

@@ -130,7 +130,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
 
   // results.csv, and the units grouped by configuration and by paired group.
   std::string csv = "index,id,replicate,seed";
-  for (const auto& a : plan.axes) csv += "," + csv_field(a);
+  for (const auto& a : plan.axes) (csv += ',') += csv_field(a);
   csv += ",algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
          "worlds_converged,worlds,env_steps,capped_epochs\n";
   std::vector<std::string> config_order, group_order;
@@ -145,8 +145,8 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
     for (const auto& row : read_rows(rd / "sweep_algorithms.csv", 9)) {
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
-      for (const auto& v : run.values) csv += "," + csv_field(v);
-      for (const auto& f : row) csv += "," + f;
+      for (const auto& v : run.values) (csv += ',') += csv_field(v);
+      for (const auto& f : row) (csv += ',') += f;
       csv += "\n";
     }
     std::string config_key, group_key, arm_extra;
