@@ -134,5 +134,51 @@ TEST(SweepExecution, AnIncompleteOrForeignSweepDoesNotMerge) {
   }
 }
 
+// Hand-made runs: two algorithm arms on one seed and three worlds.
+TEST(SweepMerge, PairedDifferencesByHand) {
+  const fs::path dir = fresh_dir("hand");
+  SweepPlan plan;
+  plan.name = "hand";
+  plan.axes = {"learner.algorithms"};
+  plan.paired = plan.axes;
+  SweepRun a, b;
+  a.id = "r0000-aaaaaaaa";
+  a.seed = 7;
+  a.values = {"[\"satisficing\"]"};
+  b.index = 1;
+  b.id = "r0001-bbbbbbbb";
+  b.seed = 7;
+  b.values = {"[\"softmax\"]"};
+  plan.runs = {a, b};
+  fs::create_directories(dir);
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+  auto write_run = [&](const SweepRun& r, const std::string& name, const std::string& worlds) {
+    const fs::path d = dir / "runs" / r.id;
+    fs::create_directories(d);
+    write_file_atomic(d / "sweep_worlds.csv", "algorithm,world,obstacles,shortest_path,steady_path_length,"
+                                              "steady_collisions,convergence_epoch\n" + worlds);
+    write_file_atomic(d / "sweep_algorithms.csv", "a,b,c,d,e,f,g,h,i\n" + name + ",1,2,3,4,5,6,7,8\n");
+    write_file_atomic(d / "done", "x");
+  };
+  write_run(a, "satisficing", "satisficing,0,5,9,10,1,100\nsatisficing,1,5,9,20,2,200\nsatisficing,2,5,9,30,3,-1\n");
+  write_run(b, "softmax", "softmax,0,5,9,13,2,300\nsoftmax,1,5,9,20,2,200\nsoftmax,2,5,9,36,5,400\n");
+  const SweepTables t = merge_sweep({dir});
+  // Δ collisions {1, 0, 2}: mean 1, sd 1, t(0.975, 2) = 4.303 (the table's 3 decimals) -> ± 2.484. Δ convergence on the
+  // two worlds where both converged {200, 0}: mean 100, sd 141.4, t(0.975, 1) = 12.71 -> ± 1271.
+  // Δ path {3, 0, 6}: mean 3, ± 4.303 * 3 / sqrt(3) = 7.453.
+  EXPECT_NE(t.report_md.find("| softmax − satisficing | 3 | 1 | 1 | -1.484 … 3.484 | 100 | 141.4 | -1171 … 1371 | 2 | "
+                             "3 | -4.453 … 10.45 |\n"),
+            std::string::npos)
+      << t.report_md;
+  // Per configuration: satisficing path {10, 20, 30}: mean 20, sd 10, ± 24.843; convergence over 2 units.
+  EXPECT_NE(t.report_md.find("| [\"satisficing\"] | satisficing | 3 | 20 | 10 | -4.843 … 44.84 | 2 | 1 | -0.4843 … "
+                             "4.484 | 150 | 70.71 | -485.3 … 785.3 | 2 |\n"),
+            std::string::npos)
+      << t.report_md;
+  EXPECT_EQ(t.results_csv.substr(t.results_csv.find('\n') + 1),
+            "0,r0000-aaaaaaaa,0,7,\"[\"\"satisficing\"\"]\",satisficing,1,2,3,4,5,6,7,8\n"
+            "1,r0001-bbbbbbbb,0,7,\"[\"\"softmax\"\"]\",softmax,1,2,3,4,5,6,7,8\n");
+}
+
 }  // namespace
 }  // namespace satsim::runner

@@ -130,5 +130,30 @@ TEST(SweepPlan, PlanFileRoundTrips) {
   EXPECT_EQ(plan_toml(q), plan_toml(p));
 }
 
+TEST(SweepPlan, ShippedSweepsExpandAndValidate) {
+  const SweepSpec s43 = read_sweep_file(kDir + "/section4_3.toml");
+  const SweepPlan p43 = expand_sweep(s43);
+  ASSERT_EQ(p43.runs.size(), 14u);  // 2 slip levels x 7 densities
+  EXPECT_EQ(p43.runs[13].values, (std::vector<std::string>{"0.99", "65"}));
+  const auto scenarios = load_sweep_scenarios(s43, p43);
+  EXPECT_EQ(scenarios[13].random.obstacles, 65);
+  EXPECT_EQ(scenarios[13].algorithms.size(), 3u);
+  EXPECT_EQ(scenarios[13].seed, p43.runs[13].seed);
+  // A seed axis is used as given: the bench's own seed, nothing derived.
+  const SweepSpec b42 = read_sweep_file(kDir + "/bench_paper_4_2.toml");
+  const SweepPlan p42 = expand_sweep(b42);
+  ASSERT_EQ(p42.runs.size(), 3u);
+  for (const auto& r : p42.runs) {
+    EXPECT_EQ(r.seed, 4200u);
+    EXPECT_EQ(r.overrides.back().key_path, "world.rc");
+  }
+  EXPECT_EQ(load_sweep_scenarios(b42, p42)[2].rc, 0.99);
+  const std::pair<const char*, std::size_t> others[] = {{"/bench.toml", 16}, {"/bench_paper_4_3.toml", 14}};
+  for (const auto& [f, runs] : others) {
+    const SweepSpec s = read_sweep_file(kDir + f);
+    EXPECT_EQ(load_sweep_scenarios(s, expand_sweep(s)).size(), runs) << f;
+  }
+}
+
 }  // namespace
 }  // namespace satsim::runner
