@@ -17,6 +17,11 @@ option(SATSIM_BUILD_BENCH "Build the Google Benchmark targets" ON)
 add_library(satsim_warnings INTERFACE)
 target_compile_options(satsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
+# GCC 12 reports -Wrestrict inside libstdc++'s char_traits for `"literal" + std::string`
+# at -O2 (GCC bug 105651, a false positive fixed in GCC 13); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(satsim_warnings INTERFACE -Wno-restrict)
+endif()
 if(SATSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

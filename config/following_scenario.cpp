@@ -379,6 +379,7 @@ void read_render(Section& root, FollowingScenario& s) {
   r.width = static_cast<int>(sec->integer("width", r.width, 16, 8192));
   r.height = static_cast<int>(sec->integer("height", r.height, 16, 8192));
   r.camera = sec->choice("camera", r.camera, {"chase", "side", "top"});
+  r.subjects = static_cast<int>(sec->integer("subjects", r.subjects, 0, 1000));
   sec->finish();
 }
 
@@ -587,7 +588,8 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                              {"every_s", s.render.every_s},
                              {"width", s.render.width},
                              {"height", s.render.height},
-                             {"camera", s.render.camera}}}};
+                             {"camera", s.render.camera},
+                             {"subjects", s.render.subjects}}}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;
 }

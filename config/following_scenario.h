@@ -80,13 +80,15 @@ struct OutputSpec {
   bool segment_logs = true;            // one CSV per test segment (the training log is always written)
 };
 
-// Accepted and written back; read by the renderer, not by the headless runner.
+// Pictures of the test segments (render/): snapshots every every_s and at events, and one
+// filmstrip with a time-series strip per segment, for the first `subjects` subjects.
 struct RenderSpec {
   bool enabled = false;
   double every_s = 10.0;
   int width = 640;
   int height = 360;
   std::string camera = "chase";
+  int subjects = 1;                    // how many subjects' two segments are drawn
 };
 
 struct FollowingScenario {

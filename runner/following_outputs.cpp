@@ -1,5 +1,6 @@
 #include "runner/following_outputs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -7,7 +8,11 @@
 
 #include "config/scenario.h"
 #include "learner/satisficing_sets.h"
+#include "render/car_scene.h"
+#include "render/episode.h"
+#include "runner/episode_pictures.h"
 #include "sim/car/sensors.h"
+#include "sim/car/step_log.h"
 
 namespace satsim::runner {
 namespace {
@@ -196,6 +201,41 @@ std::string policy_txt(const config::FollowingScenario& s, const FollowingResult
   return ss.str();
 }
 
+namespace {
+
+render::CameraKind camera_kind(const std::string& name) {
+  if (name == "side") return render::CameraKind::side;
+  if (name == "top") return render::CameraKind::top;
+  return render::CameraKind::chase;
+}
+
+// pictures/subject_NN_<condition>/: snapshots and one filmstrip for the whole segment,
+// drawn from the segment's log as written (so `satsim render` on the log draws the same).
+void add_segment_pictures(OutputSet& out, const config::FollowingScenario& s, const FollowingResult& r) {
+  render::EpisodeRenderOptions options;
+  options.scene.width_px = s.render.width;
+  options.scene.height_px = s.render.height;
+  options.scene.camera = camera_kind(s.render.camera);
+  options.scene.danger_headway_s = s.danger_headway_s;
+  options.snapshot_every_s = s.render.every_s;
+  options.min_event_gap_s = std::max(1.0, s.render.every_s / 2);  // a busy policy would otherwise snap every second
+  options.segment_s = s.phases.test_duration_s + 1.0;  // one filmstrip a segment
+  int drawn = 0;
+  for (const SubjectResult& sr : r.subjects) {
+    if (drawn++ >= s.render.subjects) break;
+    const std::pair<const char*, const std::string*> segments[2] = {{"haptic", &sr.haptic_log},
+                                                                    {"passive", &sr.passive_log}};
+    for (const auto& [condition, log] : segments) {
+      if (log->empty()) continue;  // output.segment_logs = false keeps no log to draw
+      char prefix[64];
+      std::snprintf(prefix, sizeof prefix, "pictures/subject_%02d_%s/", sr.profile.index, condition);
+      add_episode_pictures(out, prefix, car::parse_step_csv(*log, prefix), options);
+    }
+  }
+}
+
+}  // namespace
+
 OutputSet following_outputs(const config::FollowingScenario& s, const FollowingResult& r) {
   OutputSet out;
   out.add("summary.json", following_summary_json(s, r));
@@ -212,6 +252,7 @@ OutputSet following_outputs(const config::FollowingScenario& s, const FollowingR
     std::snprintf(name, sizeof name, "logs/subject_%02d_passive.csv", sr.profile.index);
     out.add(name, sr.passive_log);
   }
+  if (s.render.enabled) add_segment_pictures(out, s, r);
   out.add("scenario.toml", config::effective_scenario_toml(config::ScenarioSpec{s}));
   return out;
 }

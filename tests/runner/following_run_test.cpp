@@ -216,3 +216,29 @@ TEST(FollowingRunErrors, PolicyFileMustBeACarFollowingTable) {
 
 }  // namespace
 }  // namespace satsim::runner
+
+namespace satsim::runner {
+namespace {
+
+TEST(FollowingPictures, RenderDrawsTheFirstSubjectsSegmentsAndNoOthers) {
+  const auto s = load(kShort, {{"render.enabled", "true"}, {"render.every_s", "10"}, {"render.subjects", "1"}});
+  const OutputSet out = run(s, 1);
+  // 30 s segments logged at every step (records at 1/120 s .. 30 s) with a snapshot every
+  // 10 s: at the first record and at 10, 20 and 30 s (plus events), one filmstrip each.
+  for (const char* condition : {"haptic", "passive"}) {
+    const std::string dir = std::string("pictures/subject_01_") + condition + "/";
+    EXPECT_TRUE(out.contains(dir + "filmstrip_seg000.png")) << dir;
+    int periodic = 0;
+    for (const auto& [name, bytes] : out.files())
+      if (name.rfind(dir + "snap_t", 0) == 0 && name.find('_', dir.size() + 6) == std::string::npos) ++periodic;
+    EXPECT_EQ(periodic, 4) << dir;
+  }
+  for (const auto& [name, bytes] : out.files()) EXPECT_EQ(name.find("pictures/subject_02"), std::string::npos);
+  // Pictures are a function of the log: a second run draws the same bytes.
+  const OutputSet again = run(s, 2);
+  EXPECT_TRUE(out.files().at("pictures/subject_01_haptic/filmstrip_seg000.png") ==
+              again.files().at("pictures/subject_01_haptic/filmstrip_seg000.png"));
+}
+
+}  // namespace
+}  // namespace satsim::runner
