@@ -19,8 +19,12 @@ stage() {
 sanitized_tests() {
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_SANITIZE=ON -DSATSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
+  # Mesa (libOSMesa, llvmpipe) keeps a few hundred bytes per context until exit: its leaks,
+  # not ours, so LeakSanitizer is told to ignore allocations made inside those libraries.
+  printf 'leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\nleak:libglapi\n' > build-asan/lsan.supp
   # halt_on_error: a UB report fails the test that triggered it.
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS="suppressions=$PWD/build-asan/lsan.supp" ASAN_OPTIONS=detect_leaks=1 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^regression'
 }
 
