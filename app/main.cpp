@@ -9,28 +9,13 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "config/toml_reader.h"
 #include "satsim/version.h"
 
 namespace {
 
 std::string absolute_path(const std::string& p) {
   return std::filesystem::absolute(std::filesystem::path(p)).lexically_normal().string();
-}
-
-// A TOML basic string of `text` (quotes, backslashes and control characters escaped).
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -134,7 +119,7 @@ int main(int argc, char** argv) {
   if (run_cmd->parsed()) {
     // --policy and --phase are the car-following keys phases.policy and phases.run, so the
     // effective scenario of the run records them and repeats it when run alone.
-    if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + toml_string(absolute_path(run_policy)));
+    if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + satsim::config::toml_basic_string(absolute_path(run_policy)));
     if (!run_phase.empty()) run.overrides.push_back("phases.run=" + run_phase);
     return run_command(run);
   }

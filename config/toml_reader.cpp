@@ -1,6 +1,7 @@
 #include "config/toml_reader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace satsim::config {
@@ -52,6 +53,21 @@ toml::table parse_override_value(const Override& o) {
 }
 
 }  // namespace
+
+std::string toml_basic_string(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
 
 Override parse_override(std::string_view text) {
   const auto eq = text.find('=');

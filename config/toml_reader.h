@@ -28,6 +28,10 @@ struct Override {
   std::string value_text;
 };
 
+// `text` as a TOML basic string: quoted, with quotes, backslashes and control characters
+// escaped. For writing values into TOML text (overrides, plan files).
+std::string toml_basic_string(std::string_view text);
+
 // Splits "a.b=value" (throws InputError for text without '=' or an empty key).
 Override parse_override(std::string_view text);
 

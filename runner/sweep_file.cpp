@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include "config/toml_reader.h"
 #include "core/atomic_file.h"
 
 namespace satsim::runner {
@@ -41,21 +42,6 @@ std::string type_name(const toml::node& n) {
   }
 }
 
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 // Shortest text that reads back to `v`, kept a TOML float (1 -> "1.0").
 std::string float_text(double v) {
   char buf[32];
@@ -67,7 +53,7 @@ std::string float_text(double v) {
 
 // The TOML text of a value, as an override takes it. Tables and dates are refused.
 std::string value_text(const Reader& rd, const toml::node& n, const std::string& key) {
-  if (auto s = n.value_exact<std::string>()) return toml_string(*s);
+  if (auto s = n.value_exact<std::string>()) return config::toml_basic_string(*s);
   if (auto i = n.value_exact<std::int64_t>()) return std::to_string(*i);
   if (auto d = n.value_exact<double>()) {
     if (!std::isfinite(*d)) rd.fail(n, key, "values must be finite");

@@ -16,21 +16,6 @@ namespace {
 
 constexpr const char* kCommandLine = "<command line>";
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string run_id(std::size_t index, std::size_t total, const std::vector<config::Override>& overrides) {
   std::string canonical;
   for (const auto& o : overrides) canonical += o.key_path + "=" + o.value_text + "\n";
@@ -164,15 +149,15 @@ Shard parse_shard(const std::string& text) {
 std::string plan_toml(const SweepPlan& plan) {
   auto list = [](const std::vector<std::string>& xs) {
     std::string out = "[";
-    for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + quoted(xs[i]);
+    for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + config::toml_basic_string(xs[i]);
     return out + "]";
   };
-  std::string out = "# The runs of a sweep (satsim sweep); read by satsim merge.\nname = " + quoted(plan.name) +
+  std::string out = "# The runs of a sweep (satsim sweep); read by satsim merge.\nname = " + config::toml_basic_string(plan.name) +
                     "\naxes = " + list(plan.axes) + "\npaired = " + list(plan.paired) +
                     "\nseeds = " + std::to_string(plan.seeds) +
                     "\nshow_replicate = " + (plan.show_replicate ? "true" : "false") + "\n";
   for (const auto& r : plan.runs)
-    out += "\n[[run]]\nindex = " + std::to_string(r.index) + "\nid = " + quoted(r.id) +
+    out += "\n[[run]]\nindex = " + std::to_string(r.index) + "\nid = " + config::toml_basic_string(r.id) +
            "\nreplicate = " + std::to_string(r.replicate) + "\nseed = " + std::to_string(r.seed) +
            "\nvalues = " + list(r.values) + "\n";
   return out;
