@@ -13,6 +13,7 @@
 #include "runner/following_outputs.h"
 #include "runner/gridworld_experiment.h"
 #include "runner/gridworld_outputs.h"
+#include "runner/gridworld_pictures.h"
 
 namespace satsim::app {
 
@@ -57,6 +58,8 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
   runner::ExperimentOptions eo;
   eo.threads = resolve_threads(options.threads);
   eo.progress = progress_line(options.quiet);
+  if (grid.pictures && grid.tables != config::TableOutput::None)
+    runner::check_picture_renderer();  // fail now, not after the whole training run
   const auto results = runner::run_grid_experiment(grid, eo);
   runner::gridworld_outputs(grid, results).write_to(out_dir);
   for (const auto& r : results)
