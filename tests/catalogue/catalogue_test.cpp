@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ const std::filesystem::path kDir = std::filesystem::path(SATSIM_SOURCE_DIR) / "t
 struct Case {
   std::string file, args, expected;
 };
+
+// How ctest and gtest name a case (instead of its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file << (c.args.empty() ? "" : " ") << c.args; }
 
 std::vector<Case> load_cases() {
   std::vector<Case> out;
