@@ -148,12 +148,14 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
       cv.notify_one();
     }
   };
+  // One worker does the work on this thread; more get a pool while this thread only
+  // reports progress (a condition variable wait costs nothing next to a learner).
   std::vector<std::thread> pool;
-  const int extra = std::max(0, std::min(threads, static_cast<int>(n)) - 1);
-  for (int t = 0; t < extra; ++t) pool.emplace_back(worker);
-  if (extra == 0) {
+  const int workers = std::min(threads, static_cast<int>(n));
+  if (workers <= 1) {
     worker();
   } else {
+    for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
     std::unique_lock lock(m);
     while (done.load() < n) {
       cv.wait_for(lock, std::chrono::milliseconds(200));
