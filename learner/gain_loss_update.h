@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "core/rng.h"
+#include "learner/learner_params.h"
 #include "learner/satisficing_sets.h"
 #include "learner/tables.h"
 #include "learner/types.h"
@@ -25,6 +26,18 @@ struct GainLossStep {
   double tremble = 0.0;  // H_t
   double caution_q = 1.0;
 };
+
+// The step of epoch t: alpha_t = params.alpha.at(t), H_t = tremble_scale(params, t). The
+// only state of a G/L learner besides its tables is this position in the schedules, so
+// saving the tables and the epoch saves the learner (runner/gridworld_checkpoint.h).
+inline GainLossStep gain_loss_step(const LearnerParams& params, std::uint64_t epoch) {
+  return {params.alpha.at(epoch), params.gamma, tremble_scale(params, epoch), params.caution_q};
+}
+
+// G = L = params.initial_value, the start of both G/L learners (Figure 3).
+inline Tables gain_loss_tables(std::uint32_t num_states, std::uint32_t num_actions, const LearnerParams& params) {
+  return Tables(num_states, num_actions, TableKind::GainLoss, params.initial_value);
+}
 
 inline ActionMask update_gain_loss(Tables& tables, const GainLossStep& step, StateId s, ActionId a, double reward,
                              StateId next, bool next_is_terminal, Rng& rng) {

@@ -1,7 +1,6 @@
 #include "learner/normalized_softmax_learner.h"
 
 #include "learner/boltzmann.h"
-#include "learner/gain_loss_update.h"
 
 namespace satsim::learner {
 namespace {
@@ -13,14 +12,10 @@ constexpr double kExplorationSetThreshold = 0.01;
 NormalizedSoftmaxLearner::NormalizedSoftmaxLearner(std::uint32_t num_states, std::uint32_t num_actions,
                                                    const LearnerParams& params)
     : params_(validated(params)),
-      tables_(num_states, num_actions, TableKind::GainLoss, params_.initial_value),
-      alpha_(params_.alpha.at(0)),
-      tremble_(tremble_scale(params_, 0)) {}
+      tables_(gain_loss_tables(num_states, num_actions, params_)),
+      step_(gain_loss_step(params_, 0)) {}
 
-void NormalizedSoftmaxLearner::begin_epoch(std::uint64_t epoch) {
-  alpha_ = params_.alpha.at(epoch);
-  tremble_ = tremble_scale(params_, epoch);
-}
+void NormalizedSoftmaxLearner::begin_epoch(std::uint64_t epoch) { step_ = gain_loss_step(params_, epoch); }
 
 ActionValues NormalizedSoftmaxLearner::margins(StateId s) const {
   const ActionValues muA = normalise(tables_.g_row(s)), muR = normalise(tables_.l_row(s));
@@ -36,8 +31,7 @@ ActionId NormalizedSoftmaxLearner::explore(StateId s, Rng& rng) {
 
 void NormalizedSoftmaxLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
                                       Rng& rng) {
-  update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a, reward, next,
-                   next_is_terminal, rng);
+  update_gain_loss(tables_, step_, s, a, reward, next, next_is_terminal, rng);
 }
 
 ActionId NormalizedSoftmaxLearner::test_action(StateId s, Rng& rng) const {

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "core/rng.h"
+#include "learner/gain_loss_update.h"
 #include "learner/learner_params.h"
 #include "learner/satisficing_sets.h"
 #include "learner/tables.h"
@@ -48,14 +49,13 @@ class NormalizedSoftmaxLearner {
   const LearnerParams& params() const { return params_; }
   std::uint32_t num_states() const { return tables_.num_states(); }
   std::uint32_t num_actions() const { return tables_.num_actions(); }
-  double alpha() const { return alpha_; }
-  double tremble() const { return tremble_; }
+  double alpha() const { return step_.alpha; }
+  double tremble() const { return step_.tremble; }
 
  private:
   LearnerParams params_;
   Tables tables_;
-  double alpha_;
-  double tremble_;
+  GainLossStep step_;  // alpha_t, H_t of the current epoch
 };
 
 }  // namespace satsim::learner

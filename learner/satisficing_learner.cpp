@@ -1,7 +1,5 @@
 #include "learner/satisficing_learner.h"
 
-#include "learner/gain_loss_update.h"
-
 namespace satsim::learner {
 namespace {
 
@@ -13,14 +11,10 @@ ActionId pick(ActionMask set, Rng& rng) { return nth_member(set, rng.below(set_s
 SatisficingLearner::SatisficingLearner(std::uint32_t num_states, std::uint32_t num_actions,
                                        const LearnerParams& params)
     : params_(validated(params)),
-      tables_(num_states, num_actions, TableKind::GainLoss, params_.initial_value),
-      alpha_(params.alpha.at(0)),
-      tremble_(tremble_scale(params, 0)) {}
+      tables_(gain_loss_tables(num_states, num_actions, params_)),
+      step_(gain_loss_step(params_, 0)) {}
 
-void SatisficingLearner::begin_epoch(std::uint64_t epoch) {
-  alpha_ = params_.alpha.at(epoch);
-  tremble_ = tremble_scale(params_, epoch);
-}
+void SatisficingLearner::begin_epoch(std::uint64_t epoch) { step_ = gain_loss_step(params_, epoch); }
 
 ActionMask SatisficingLearner::satisficing(StateId s) const {
   const ActionValues muA = mu_A(s), muR = mu_R(s);
@@ -56,8 +50,7 @@ ActionValues SatisficingLearner::behaviour_probabilities(StateId s) const {
 
 void SatisficingLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
                                 Rng& rng) {
-  const ActionMask next_set = update_gain_loss(tables_, {alpha_, params_.gamma, tremble_, params_.caution_q}, s, a,
-                                               reward, next, next_is_terminal, rng);
+  const ActionMask next_set = update_gain_loss(tables_, step_, s, a, reward, next, next_is_terminal, rng);
   const bool next_row_unchanged = !next_is_terminal && next != s;
   cached_state_ = next_row_unchanged ? next : kNoState;
   cached_set_ = next_set;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "core/rng.h"
+#include "learner/gain_loss_update.h"
 #include "learner/learner_params.h"
 #include "learner/satisficing_sets.h"
 #include "learner/tables.h"
@@ -61,14 +62,13 @@ class SatisficingLearner {
   const LearnerParams& params() const { return params_; }
   std::uint32_t num_states() const { return tables_.num_states(); }
   std::uint32_t num_actions() const { return tables_.num_actions(); }
-  double alpha() const { return alpha_; }
-  double tremble() const { return tremble_; }  // H_t of the current epoch
+  double alpha() const { return step_.alpha; }
+  double tremble() const { return step_.tremble; }  // H_t of the current epoch
 
  private:
   LearnerParams params_;
   Tables tables_;
-  double alpha_;
-  double tremble_;
+  GainLossStep step_;  // alpha_t, H_t of the current epoch
   // update() computes the strongly satisficing set of `next` for v'; the explore() that
   // follows at that state reuses it while the state's row is unchanged (next != s).
   // Pure memoisation: results are identical without it.
