@@ -261,6 +261,10 @@ void read_drivers(Section& root, FollowingScenario& s, const std::filesystem::pa
   if (auto dis = sec->section("distraction")) {
     read_lognormal(*dis, "eyes_off", s.distraction.eyes_off, false);
     read_lognormal(*dis, "eyes_on", s.distraction.eyes_on, true);
+    car::HapticAlertParams& a = s.distraction.alert;
+    a.enabled = dis->boolean("haptic_alert", a.enabled);
+    a.onset_N = dis->number("alert_onset_N", a.onset_N, closed(0.001, 1000.0));
+    a.response_s = dis->number("alert_response_s", a.response_s, closed(0.0, 10.0));
     dis->finish();
   }
   auto scripted = sec->section("scripted");
@@ -484,7 +488,10 @@ toml::table drivers_toml(const FollowingScenario& s) {
                                   {"eyes_on_median_s", d.eyes_on.median_s},
                                   {"eyes_on_log_sd", d.eyes_on.log_sd},
                                   {"eyes_on_min_s", d.eyes_on.min_s},
-                                  {"eyes_on_max_s", d.eyes_on.max_s}}}};
+                                  {"eyes_on_max_s", d.eyes_on.max_s},
+                                  {"haptic_alert", d.alert.enabled},
+                                  {"alert_onset_N", d.alert.onset_N},
+                                  {"alert_response_s", d.alert.response_s}}}};
   if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
     std::vector<double> time, pedal, brake;
     for (const auto& pt : s.trainer.scripted.pedal_trace) {

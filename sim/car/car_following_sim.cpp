@@ -45,7 +45,9 @@ const DriverOutput& CarFollowingSim::driver_output() const {
 }
 
 void CarFollowingSim::set_haptic_action(int action) {
-  pedal_haptic_force_N(params_.pedal, action);  // range check
+  const double before_N = pedal_haptic_force_N(params_.pedal, action_);
+  const double after_N = pedal_haptic_force_N(params_.pedal, action);  // range check
+  if (after_N - before_N >= params_.distraction.alert.onset_N) distraction_.cue(params_.distraction.alert.response_s);
   action_ = action;
 }
 

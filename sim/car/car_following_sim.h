@@ -61,6 +61,7 @@ class CarFollowingSim {
   const StepRecord& last_record() const { return record_; }
   const RoadWorld& world() const { return world_; }
   const PedalState& pedal_state() const { return pedal_; }
+  std::uint64_t glances_cut() const { return distraction_.glances_cut(); }  // by haptic cues
   const ComfortMeasures& comfort() const { return comfort_.measures(); }
   const DriverOutput& driver_output() const;
   const CarFollowingParams& params() const { return params_; }

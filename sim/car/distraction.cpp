@@ -27,6 +27,12 @@ bool Distraction::step(double dt_s, Rng& rng) {
   return eyes_on_;
 }
 
+void Distraction::cue(double response_s) {
+  if (!params_.enabled || !params_.alert.enabled || eyes_on_ || remaining_s_ <= response_s) return;
+  remaining_s_ = response_s;
+  ++glances_cut_;
+}
+
 void check_distraction_params(const DistractionParams& p) {
   auto check = [](const LognormalSeconds& d, const char* name) {
     if (!(d.median_s > 0.0 && d.log_sd >= 0.0 && d.min_s > 0.0 && d.max_s >= d.min_s)) {
@@ -35,6 +41,10 @@ void check_distraction_params(const DistractionParams& p) {
   };
   check(p.eyes_off, "eyes_off");
   check(p.eyes_on, "eyes_on");
+  if (!(p.alert.onset_N > 0.0 && p.alert.onset_N <= 1000.0))
+    throw std::invalid_argument("distraction.alert_onset_N is out of range");
+  if (!(p.alert.response_s >= 0.0 && p.alert.response_s <= 10.0))
+    throw std::invalid_argument("distraction.alert_response_s is out of range");
 }
 
 }  // namespace satsim::car

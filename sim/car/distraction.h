@@ -11,6 +11,16 @@
 //
 // While eyes are off the driver's visual input is frozen and the foot holds its
 // command; the haptic channel (pedal force) stays on.
+//
+// Haptic alert (optional, off by default): a felt rise in the pedal force ends an eyes-off
+// glance after a tactile response time, the way a tactile warning redirects a distracted
+// driver to the road (Scott & Gray 2008, Human Factors 50(2): tactile rear-end warnings
+// gave faster braking than visual or auditory ones). The paper does not model its drivers;
+// this is the mechanism by which a pedal force can help a driver who is not looking, beyond
+// taking the throttle away. 0.5 s is our choice: a simple tactile reaction (~0.3 s) plus
+// moving the eyes back.
+
+#include <cstdint>
 
 #include "core/rng.h"
 
@@ -23,8 +33,15 @@ struct LognormalSeconds {
   double max_s = 10.0;
 };
 
+struct HapticAlertParams {
+  bool enabled = false;
+  double onset_N = 5.0;      // a rise in haptic force of at least this is felt as a cue
+  double response_s = 0.5;   // eyes back on the road at most this long after the cue
+};
+
 struct DistractionParams {
   bool enabled = false;
+  HapticAlertParams alert;
   LognormalSeconds eyes_off = {1.1, 0.45, 0.2, 4.0};
   LognormalSeconds eyes_on = {3.0, 0.6, 0.5, 15.0};
 };
@@ -39,13 +56,18 @@ class Distraction {
 
   // Advances by dt_s; returns whether the eyes are on the road during this step.
   bool step(double dt_s, Rng& rng);
+  // A felt haptic cue: an eyes-off glance ends at most response_s from now (no draw is
+  // made, so a run without cues is unchanged). No effect with eyes on or alerts disabled.
+  void cue(double response_s);
   bool eyes_on() const { return eyes_on_; }
+  std::uint64_t glances_cut() const { return glances_cut_; }  // glances a cue shortened
   double remaining_s() const { return remaining_s_; }
 
  private:
   DistractionParams params_;
   bool eyes_on_ = true;
   double remaining_s_ = 0.0;
+  std::uint64_t glances_cut_ = 0;
 };
 
 void check_distraction_params(const DistractionParams& p);

@@ -107,5 +107,46 @@ TEST(GainLossUpdate, TinyResultsAreFlushedToZero) {
   EXPECT_EQ(t.g(0, 1), 1e-260);  // untouched
 }
 
+
+// Why the Section 5 pedal locks into its first choice (scenarios/README.md, "The Section 5
+// replication"): in a reward-rich world without penalties, one decision that earns nothing
+// itself but leads to a rewarded state leaves that action the only strongly satisficing one.
+// State 1 (the successor) already rewards a0: G(1, .) = (2, 1, 1), L(1, .) = (1, 1, 1), so
+// mu_A = (0.5, 0.25, 0.25) >= mu_R = 1/3 only for a0 -> v' = a0, G(v') = 2, L(v') = 1.
+// In state 0 (G = L = 1) the large force a2 is tried once with r = 0, alpha 0.1, gamma 0.95:
+//   G(0, a2) = 0.9 * 1 + 0.1 * (0 + 0.95 * 2) = 1.09,   L(0, a2) = 0.9 * 1 + 0.1 * 0.95 * 1 = 0.995
+//   mu_A(0, .) = (1, 1, 1.09) / 3.09  = (0.32362, 0.32362, 0.35275)
+//   mu_R(0, .) = (1, 1, 0.995) / 2.995 = (0.33389, 0.33389, 0.33222)
+// a0 and a1 (untried) now have mu_A < mu_R: only a2 is satisficing, so only a2 is ever
+// explored again, although a0 would have earned the reward.
+TEST(GainLossUpdate, RewardRichLockIn_OneUnrewardedTryLeavesOnlyTheTriedAction) {
+  Tables t(2, 3, TableKind::GainLoss, 1.0);
+  t.g(1, 0) = 2.0;
+  Rng rng(1);
+  const GainLossStep step{0.1, 0.95, 0.0, 1.0};
+  EXPECT_EQ(update_gain_loss(t, step, 0, 2, 0.0, 1, false, rng), 0b001u);  // S(theta') = {a0}
+  EXPECT_DOUBLE_EQ(t.g(0, 2), 1.09);
+  EXPECT_DOUBLE_EQ(t.l(0, 2), 0.995);
+  const ActionValues muA = normalise(t.g_row(0)), muR = normalise(t.l_row(0));
+  EXPECT_NEAR(muA[0], 1.0 / 3.09, 1e-15);
+  EXPECT_NEAR(muA[2], 1.09 / 3.09, 1e-15);
+  EXPECT_NEAR(muR[0], 1.0 / 2.995, 1e-15);
+  EXPECT_NEAR(muR[2], 0.995 / 2.995, 1e-15);
+  EXPECT_EQ(strongly_satisficing_set({muA.data(), 3}, {muR.data(), 3}, 1.0), 0b100u);
+  // The Section 5.2 test rule then pushes: a0 ("no force") is not satisficing.
+  EXPECT_EQ(preferred_or_most_acceptable({muA.data(), 3}, {muR.data(), 3}, 1.0, 0), 2u);
+
+  // Tried again and again with the same successor, a2 converges to G* = 0.19 / 0.1 = 1.9 and
+  // L* = 0.095 / 0.1 = 0.95, mu_A = 1.9 / 3.9 = 0.487 > mu_R = 0.95 / 2.95 = 0.322: the lock is
+  // permanent, since nothing ever updates a0 or a1.
+  for (int i = 0; i < 2000; ++i) update_gain_loss(t, step, 0, 2, 0.0, 1, false, rng);
+  EXPECT_NEAR(t.g(0, 2), 1.9, 1e-12);
+  EXPECT_NEAR(t.l(0, 2), 0.95, 1e-12);
+  const ActionValues muA2 = normalise(t.g_row(0)), muR2 = normalise(t.l_row(0));
+  EXPECT_EQ(strongly_satisficing_set({muA2.data(), 3}, {muR2.data(), 3}, 1.0), 0b100u);
+  EXPECT_EQ(t.g(0, 0), 1.0);
+  EXPECT_EQ(t.l(0, 0), 1.0);
+}
+
 }  // namespace
 }  // namespace satsim::learner

@@ -166,5 +166,32 @@ TEST(CarFollowingSim, RewardIsComfortAndActionsAreChecked) {
   EXPECT_EQ(sim.last_record().reward, 0.0);  // the large force is felt: not comfortable
 }
 
+
+TEST(CarFollowingSim, ARiseInHapticForceOfAtLeastTheOnsetCuesTheDistractedDriver) {
+  // Eyes off from t = 1 s for 3 s (fixed glances); the force changes at t = 1.5 s.
+  auto glances_cut_after = [](int from_action, int to_action, double onset_N) {
+    CarFollowingParams p = params_at(25.0, 40.0);
+    p.distraction.enabled = true;
+    p.distraction.eyes_on = {1.0, 0.0, 0.5, 15.0};
+    p.distraction.eyes_off = {3.0, 0.0, 0.2, 4.0};
+    p.distraction.alert.enabled = true;
+    p.distraction.alert.onset_N = onset_N;
+    CarFollowingSim sim(p, LeadProfile::constant(25.0), quiet_driver(1.0));
+    sim.set_haptic_action(from_action);
+    for (int i = 0; i < 180; ++i) sim.step();  // 1.5 s
+    EXPECT_EQ(sim.last_record().eyes_on_road, 0);
+    sim.set_haptic_action(to_action);
+    return sim.glances_cut();
+  };
+  // Forces 0, 10, 25 N: rises of 10, 25 and 15 N are felt at a 5 N onset ...
+  EXPECT_EQ(glances_cut_after(0, 1, 5.0), 1u);
+  EXPECT_EQ(glances_cut_after(0, 2, 5.0), 1u);
+  EXPECT_EQ(glances_cut_after(1, 2, 5.0), 1u);
+  // ... a fall, no change, or a rise below the onset are not.
+  EXPECT_EQ(glances_cut_after(2, 0, 5.0), 0u);
+  EXPECT_EQ(glances_cut_after(1, 1, 5.0), 0u);
+  EXPECT_EQ(glances_cut_after(1, 2, 20.0), 0u);
+}
+
 }  // namespace
 }  // namespace satsim::car

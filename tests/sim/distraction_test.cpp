@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <vector>
+
 namespace satsim::car {
 namespace {
 
@@ -58,6 +61,62 @@ TEST(Distraction, DisabledMeansAlwaysOnTheRoad) {
   Rng rng(3);
   Distraction d(DistractionParams{}, rng);
   for (int i = 0; i < 1000; ++i) EXPECT_TRUE(d.step(0.01, rng));
+}
+
+
+// Glances of exactly 1 s on, 3 s off (log-sd 0) at dt = 0.25 s, so every time is exact in
+// binary: the eyes go off on step 4 (t = 1 s) and, uncued, stay off for 12 steps.
+DistractionParams fixed_glances(bool alert) {
+  DistractionParams p;
+  p.enabled = true;
+  p.eyes_on = {1.0, 0.0, 0.5, 15.0};
+  p.eyes_off = {3.0, 0.0, 0.2, 4.0};
+  p.alert.enabled = alert;
+  return p;
+}
+
+// Steps 16 times, cueing with `response_s` right after step `cue_after` (0 = never);
+// returns the steps (1-based) on which the eyes were off.
+std::vector<int> off_steps(Distraction& d, Rng& rng, int cue_after, double response_s) {
+  std::vector<int> off;
+  for (int i = 1; i <= 16; ++i) {
+    if (!d.step(0.25, rng)) off.push_back(i);
+    if (i == cue_after) d.cue(response_s);
+  }
+  return off;
+}
+
+TEST(Distraction, HapticCueEndsAnEyesOffGlanceAfterTheResponseTime) {
+  Rng rng(1);
+  Distraction uncued(fixed_glances(true), rng);
+  EXPECT_EQ(off_steps(uncued, rng, 0, 0.5), (std::vector<int>{4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
+  // Cued just after step 4 (eyes off, 3 s left): 0.5 s later, i.e. two steps, the eyes are
+  // back, for their usual 1 s (steps 6-9); the next glance starts on step 10.
+  Distraction cued(fixed_glances(true), rng);
+  EXPECT_EQ(off_steps(cued, rng, 4, 0.5), (std::vector<int>{4, 5, 10, 11, 12, 13, 14, 15, 16}));
+  EXPECT_EQ(cued.glances_cut(), 1u);
+}
+
+TEST(Distraction, HapticCueDoesNothingWithEyesOnOrAlertsOffOrAShorterGlanceLeft) {
+  Rng rng(1);
+  const std::vector<int> uncued{4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  Distraction eyes_on(fixed_glances(true), rng);
+  EXPECT_EQ(off_steps(eyes_on, rng, 2, 0.5), uncued);  // cued while looking: no effect
+  Distraction alerts_off(fixed_glances(false), rng);
+  EXPECT_EQ(off_steps(alerts_off, rng, 4, 0.5), uncued);
+  Distraction late(fixed_glances(true), rng);
+  // After step 14 only 0.25 s of the glance is left: a 0.5 s response cannot shorten it.
+  EXPECT_EQ(off_steps(late, rng, 14, 0.5), uncued);
+  EXPECT_EQ(eyes_on.glances_cut() + alerts_off.glances_cut() + late.glances_cut(), 0u);
+}
+
+TEST(Distraction, AlertParametersAreChecked) {
+  DistractionParams p;
+  p.alert.onset_N = 0.0;
+  EXPECT_THROW(check_distraction_params(p), std::invalid_argument);
+  p.alert.onset_N = 5.0;
+  p.alert.response_s = -0.1;
+  EXPECT_THROW(check_distraction_params(p), std::invalid_argument);
 }
 
 }  // namespace
