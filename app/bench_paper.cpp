@@ -1,25 +1,25 @@
-// `satsim bench paper`: the paper's Section 4 at a chosen scale, with a report that
-// sets our numbers beside the paper's. The experiments are scenario files in
-// scenarios/paper/ with the varied keys applied as overrides, so each configuration
-// here can be rerun alone with `satsim run FILE --set ...`.
+// `satsim bench paper`: the paper's Section 4 at a chosen scale, as sweeps
+// (runner/sweep_paper.h): the shipped sweep files scenarios/sweeps/bench_paper_4_*.toml
+// with the scale applied, run resumably on all cores, or one shard of them
+// (`--shard I/N`), or as a Slurm job array / GNU parallel line (`--emit`); the report
+// sets our numbers beside the paper's and is built from the runs' files, so
+// `--from DIR` after the shards gives the same bytes as one process.
 
-#include <algorithm>
-#include <array>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
-#include <sstream>
 
+#include "app/bench_paper_report.h"
 #include "app/commands.h"
-#include "config/scenario.h"
+#include "app/sweep_progress.h"
+#include "core/atomic_file.h"
 #include "core/input_error.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_outputs.h"
 #include "runner/output_set.h"
-#include "runner/statistics.h"
+#include "runner/sweep_emit.h"
+#include "runner/sweep_execution.h"
+#include "runner/sweep_merge.h"
+#include "runner/sweep_paper.h"
+#include "runner/sweep_plan.h"
 
 #ifndef SATSIM_SOURCE_DIR
 #define SATSIM_SOURCE_DIR "."
@@ -28,302 +28,151 @@
 namespace satsim::app {
 namespace {
 
-using learner::Algorithm;
-using runner::AlgorithmResult;
+constexpr const char* kDefaultOut = "out/bench-paper";
 
-// Default scale: finishes within 20 minutes on 2 cores (see README, "Reproducing the paper").
-// `learners` is per configuration: all in the one world of Section 4.2, spread over the
-// ten worlds of a density in Section 4.3 (at least one a world), so --learners 1000 is
-// the paper's scale in both.
-constexpr int kDefaultLearners = 50;
-constexpr int kWorldsPerDensity = 10;
-constexpr int kDefaultEpochs = 20000;
-
-constexpr std::array<double, 3> kRc42 = {0.6, 0.9, 0.99};
-constexpr std::array<double, 2> kRc43 = {0.6, 0.99};
-constexpr std::array<int, 7> kDensities = {5, 15, 25, 35, 45, 55, 65};
-
-// The paper's Section 4.2 table (steady state), [metric][algorithm][rc].
-struct PaperRow {
-  const char* algorithm;
-  std::array<double, 3> path, collisions;
-};
-constexpr std::array<PaperRow, 3> kPaper42 = {{{"satisficing", {100, 50, 35}, {20, 0.3, 0.03}},
-                                               {"softmax", {2100, 40, 35}, {100, 0.4, 0.1}},
-                                               {"greedy", {1000, 40, 35}, {45, 0.2, 0.03}}}};
-
-std::string scenario_dir() {
-  if (const char* env = std::getenv("SATSIM_SCENARIO_DIR")) return env;
-  return std::string(SATSIM_SOURCE_DIR) + "/scenarios";
+std::filesystem::path sweep_dir() {
+  if (const char* env = std::getenv("SATSIM_SCENARIO_DIR")) return std::filesystem::path(env) / "sweeps";
+  return std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios" / "sweeps";
 }
 
-std::string num(double v, int precision = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-  return buf;
+[[noreturn]] void flag_error(const std::string& flag, const std::string& message) {
+  throw InputError({"<command line>", 0, 0}, flag, message);
 }
 
-std::string rc_tag(double rc) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.2f", rc);
-  return buf;
-}
-
-const AlgorithmResult* find(const std::vector<AlgorithmResult>& rs, Algorithm a) {
-  for (const auto& r : rs)
-    if (r.algorithm == a) return &r;
-  return nullptr;
-}
-
-struct Runner {
-  const BenchPaperOptions& options;
-  int threads;
-  std::uint64_t env_steps = 0;
-
-  std::vector<AlgorithmResult> run(const std::string& file, std::vector<config::Override> overrides) {
-    const auto loaded = config::load_scenario(file, overrides);
-    const auto& s = std::get<config::GridScenario>(loaded.spec);
-    runner::ExperimentOptions eo;
-    eo.threads = threads;
-    auto results = runner::run_grid_experiment(s, eo);
-    for (const auto& r : results) env_steps += r.env_steps;
-    return results;
+runner::PaperScale scale_of(const BenchPaperOptions& o) {
+  runner::PaperScale s;
+  if (o.learners > 0) s.learners = o.learners;
+  if (o.epochs > 0) s.epochs = o.epochs;
+  if (!o.sections.empty()) {
+    s.sections.clear();
+    for (const char* section : {"4.2", "4.3", "4.4"})  // canonical order: one scale, one folder
+      for (const auto& want : o.sections)
+        if (want == section) {
+          s.sections.push_back(section);
+          break;
+        }
   }
+  return s;
+}
+
+// The command line that runs one shard of this scale, after the executable.
+std::string shard_command(const runner::PaperScale& s) {
+  std::string c = "bench paper --learners " + std::to_string(s.learners) + " --epochs " + std::to_string(s.epochs) +
+                  " --sections";
+  for (const auto& section : s.sections) c += " " + section;
+  return c + " --quiet";
+}
+
+struct Prepared {
+  std::vector<runner::PaperSweep> sweeps;
+  std::vector<runner::SweepPlan> plans;
+  std::vector<std::vector<config::GridScenario>> scenarios;
+  std::size_t runs = 0;
 };
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+Prepared prepare(const runner::PaperScale& scale) {
+  Prepared p;
+  p.sweeps = runner::paper_sweeps(scale, sweep_dir());
+  for (const auto& s : p.sweeps) {
+    p.plans.push_back(runner::expand_sweep(s.spec));
+    p.scenarios.push_back(runner::load_sweep_scenarios(s.spec, p.plans.back()));
+    p.runs += p.plans.back().runs.size();
+  }
+  return p;
+}
 
-// Writes a gnuplot script next to the CSVs and runs it; returns false when gnuplot failed.
-bool plot(const std::filesystem::path& dir, const std::string& name, const std::string& script) {
-  runner::OutputSet s;
-  s.add(name + ".gp", "set terminal pngcairo size 720,480 noenhanced\nset output '" + name + ".png'\n" +
-                          "set datafile separator ','\nset key outside top center horizontal\n" + script);
-  s.write_to(dir);
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + name + ".gp' >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+int emit(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prepared& p,
+         const std::filesystem::path& out) {
+  runner::EmitOptions e;
+  e.satsim = self_executable();
+  e.out_dir = std::filesystem::absolute(out).lexically_normal().string();
+  e.job_name = "satsim-bench-paper";
+  e.shard_command = shard_command(scale);
+  e.finish_command = "bench paper --from " + runner::shell_quote(e.out_dir);
+  e.shards = o.shards > 0 ? o.shards : p.runs;  // one run a task: the runs are of even size
+  e.partition = o.partition;
+  e.time = o.time;
+  e.cpus = o.cpus;
+  e.jobs = o.jobs;
+  const bool slurm = o.emit == "slurm";
+  const auto file = std::filesystem::path(e.out_dir) / (slurm ? "bench_paper.slurm" : "bench_paper_parallel.sh");
+  std::filesystem::create_directories(e.out_dir);
+  write_file_atomic(file, slurm ? runner::slurm_script(e, p.runs) : "#!/bin/sh\n" + runner::parallel_command(e, p.runs));
+  if (!slurm) std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  std::printf("wrote %s (%zu runs in %zu shards)\n%s %s, then when every task is done: %s %s\n", file.string().c_str(),
+              p.runs, runner::emit_shards(e, p.runs), slurm ? "submit: sbatch" : "run:", file.string().c_str(),
+              runner::shell_quote(e.satsim).c_str(), e.finish_command.c_str());
+  return kExitOk;
+}
+
+// Runs the shard's unfinished runs into `out`; returns whether the report can be made.
+bool run(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prepared& p,
+         const std::filesystem::path& out, const runner::Shard& shard) {
+  std::filesystem::create_directories(out);
+  write_file_atomic(out / "bench_paper.toml", runner::paper_scale_toml(scale));
+  std::vector<runner::SweepPart> parts;
+  for (std::size_t i = 0; i < p.sweeps.size(); ++i) parts.push_back({&p.plans[i], &p.scenarios[i], out / p.sweeps[i].folder});
+  runner::SweepRunOptions ro;
+  ro.threads = resolve_threads(o.threads);
+  ro.shard = shard;
+  ro.progress = sweep_progress_line(o.quiet);
+  const auto s = runner::run_sweeps(parts, ro);
+  std::printf("bench paper: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",
+              p.runs, s.in_shard, shard.index, shard.count, s.skipped, s.ran, s.wall_s, ro.threads);
+  if (s.ran > 0 && s.wall_s > 0)
+    std::printf(" (%.3g M env steps/s)", static_cast<double>(s.env_steps) / s.wall_s / 1e6);
+  std::printf("\n");
+  return shard.count == 1;
+}
+
+// The sweeps' own tables (results.csv, report.md with intervals and paired differences)
+// and the bench's report, from the runs' files in `dirs`.
+void report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out, bool print) {
+  const runner::PaperResults results = runner::read_paper_results(dirs);
+  for (const char* folder : {"sweep-4.2", "sweep-4.3"}) {
+    if (!std::filesystem::exists(dirs.front() / folder)) continue;
+    std::vector<std::filesystem::path> part;
+    for (const auto& d : dirs) part.push_back(d / folder);
+    const auto tables = runner::merge_sweep(part);
+    runner::OutputSet files;
+    files.add("results.csv", tables.results_csv);
+    files.add("report.md", tables.report_md);
+    files.write_to(out / folder);
+  }
+  if (dirs.front() != out) {
+    runner::OutputSet scale;
+    scale.add("bench_paper.toml", runner::paper_scale_toml(results.scale));
+    scale.write_to(out);
+  }
+  const std::string md = write_paper_report(results, out);
+  if (print) std::printf("%s", md.c_str());
+  std::printf("wrote %s/report.md\n", out.string().c_str());
 }
 
 }  // namespace
 
 int bench_paper_command(const BenchPaperOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  const int k42 = o.learners > 0 ? o.learners : kDefaultLearners;
-  const int k43 = std::max(1, k42 / kWorldsPerDensity);
-  const int epochs = o.epochs > 0 ? o.epochs : kDefaultEpochs;
-  const std::filesystem::path out = o.out_dir;
-  const std::string dir = scenario_dir();
-  Runner r{o, resolve_threads(o.threads)};
-  auto want = [&](const char* s) { return std::find(o.sections.begin(), o.sections.end(), s) != o.sections.end(); };
-  runner::OutputSet files;
-  std::ostringstream md;
-  md << "# satsim reproduction of the paper's Section 4\n\n"
-     << "Scale: " << k42 << " learners per configuration in Sections 4.2 and 4.4, " << k43
-     << " learners per world in Section 4.3 (10 worlds a density), " << epochs
-     << " learning epochs, a test trial every 100 epochs. The paper used 1000 learners.\n"
-     << "Parameters are the paper's and were not tuned. Reproduce: `satsim bench paper --learners " << k42
-     << " --epochs " << epochs << "`.\n\n";
-
   try {
-    std::vector<config::Override> common = {{"experiment.epochs", std::to_string(epochs)}};
-    // ---- Sections 4.2 and 4.4: the handcrafted corridor world.
-    if (want("4.2") || want("4.4")) {
-      std::map<double, std::vector<AlgorithmResult>> by_rc;
-      std::string algorithms = "[";
-      if (want("4.2")) algorithms += "\"satisficing\", \"softmax\", \"greedy\"";
-      if (want("4.4")) algorithms += std::string(want("4.2") ? ", " : "\"satisficing\", ") + "\"normalized_softmax\"";
-      algorithms += "]";
-      std::string curves = "rc,algorithm,epoch,path_length_mean,collisions_mean,collisions_ci95\n";
-      for (double rc : kRc42) {
-        auto ov = common;
-        ov.push_back({"world.rc", num(rc, 6)});
-        ov.push_back({"experiment.learners", std::to_string(k42)});
-        ov.push_back({"learner.algorithms", algorithms});
-        by_rc[rc] = r.run(dir + "/paper/section4_2.toml", ov);
-        for (const auto& res : by_rc[rc])
-          for (const auto& c : res.curve)
-            curves += rc_tag(rc) + "," + std::string(learner::algorithm_name(res.algorithm)) + "," +
-                      std::to_string(c.epoch) + "," + runner::csv_number(c.path_length_mean) + "," +
-                      runner::csv_number(c.collisions_mean) + "," + runner::csv_number(c.collisions_ci95) + "\n";
-      }
-      files.add("section4_2_curves.csv", curves);
-      if (want("4.2")) {
-        md << "## Section 4.2: the corridor world (γ = 0.95), steady state (mean of the last 10 test points)\n\n"
-           << "| metric | algorithm | rc 0.6 paper | rc 0.6 ours | rc 0.9 paper | rc 0.9 ours | rc 0.99 paper | rc 0.99 "
-              "ours |\n|---|---|---|---|---|---|---|---|\n";
-        std::string table = "metric,algorithm,rc,paper,ours,ours_convergence_epoch\n";
-        for (int metric = 0; metric < 2; ++metric)
-          for (const auto& row : kPaper42) {
-            md << "| " << (metric == 0 ? "path length" : "collisions") << " | " << row.algorithm;
-            for (std::size_t i = 0; i < kRc42.size(); ++i) {
-              const auto* res = find(by_rc[kRc42[i]], *learner::parse_algorithm(row.algorithm));
-              const double ours = metric == 0 ? res->steady_path_length : res->steady_collisions;
-              const double paper = metric == 0 ? row.path[i] : row.collisions[i];
-              md << " | " << num(paper) << " | " << num(ours);
-              table += std::string(metric == 0 ? "path_length" : "collisions") + "," + row.algorithm + "," +
-                       rc_tag(kRc42[i]) + "," + num(paper, 6) + "," + runner::csv_number(ours) + "," +
-                       std::to_string(res->worlds.front().convergence_epoch) + "\n";
-            }
-            md << " |\n";
-          }
-        files.add("section4_2_table.csv", table);
-        md << "\nConvergence epoch (Section 4.3's rule, applied to this world):\n\n| algorithm | rc 0.6 | rc 0.9 | "
-              "rc 0.99 |\n|---|---|---|---|\n";
-        for (const auto& row : kPaper42) {
-          md << "| " << row.algorithm;
-          for (double rc : kRc42) {
-            const int e = find(by_rc[rc], *learner::parse_algorithm(row.algorithm))->worlds.front().convergence_epoch;
-            md << " | " << (e >= 0 ? std::to_string(e) : "never");
-          }
-          md << " |\n";
-        }
-        md << "\nLearning epochs stopped by the learning step cap (the paper runs each epoch to the goal; a cap keeps a "
-              "learner stuck in a safe zone from running forever):\n\n| algorithm | rc 0.6 | rc 0.9 | rc 0.99 |\n"
-              "|---|---|---|---|\n";
-        for (const auto& row : kPaper42) {
-          md << "| " << row.algorithm;
-          for (double rc : kRc42) {
-            const auto* res = find(by_rc[rc], *learner::parse_algorithm(row.algorithm));
-            const double epochs_all = static_cast<double>(k42) * epochs;
-            md << " | " << num(100.0 * static_cast<double>(res->capped_epochs) / epochs_all) << " %";
-          }
-          md << " |\n";
-        }
-        md << "\nFigure 4 (collisions per test trial against epoch, rc = 0.99): `fig4_collisions_rc0.99.png`, data "
-              "in `section4_2_curves.csv`.\n\n";
-      }
-      if (want("4.4")) {
-        md << "## Section 4.4: satisficing against softmax on normalised μA − μR\n\n| rc | satisficing steady "
-              "collisions | normalised steady collisions | satisficing convergence | normalised convergence |\n"
-              "|---|---|---|---|---|\n";
-        for (double rc : kRc42) {
-          const auto* s = find(by_rc[rc], Algorithm::Satisficing);
-          const auto* n = find(by_rc[rc], Algorithm::NormalizedSoftmax);
-          auto ce = [](const AlgorithmResult* a) {
-            const int e = a->worlds.front().convergence_epoch;
-            return e >= 0 ? std::to_string(e) : std::string("never");
-          };
-          md << "| " << rc_tag(rc) << " | " << num(s->steady_collisions) << " | " << num(n->steady_collisions)
-             << " | " << ce(s) << " | " << ce(n) << " |\n";
-        }
-        md << "\nThe paper: \"for each value of rc, the satisficing algorithm produces fewer collisions more quickly "
-              "than the normalized algorithm.\"\n\n";
-      }
+    if (!o.from.empty()) {
+      if (o.learners > 0 || o.epochs > 0 || !o.sections.empty() || !o.shard.empty() || !o.emit.empty())
+        flag_error("--from", "reports a finished folder at its own scale (its bench_paper.toml); give no --learners, "
+                             "--epochs, --sections, --shard or --emit");
+      const std::vector<std::filesystem::path> dirs(o.from.begin(), o.from.end());
+      report(dirs, o.out_dir.empty() ? dirs.front() : std::filesystem::path(o.out_dir), !o.quiet);
+      return kExitOk;
     }
-
-    // ---- Section 4.3: random worlds by obstacle density.
-    if (want("4.3")) {
-      std::string table =
-          "rc,obstacles,algorithm,path_length_mean,path_length_sd,collisions_mean,collisions_sd,"
-          "convergence_epoch_mean,convergence_epoch_sd,worlds_converged\n";
-      std::map<std::pair<double, int>, std::vector<AlgorithmResult>> res43;
-      for (double rc : kRc43)
-        for (int n : kDensities) {
-          auto ov = common;
-          ov.push_back({"world.rc", num(rc, 6)});
-          ov.push_back({"world.random.obstacles", std::to_string(n)});
-          ov.push_back({"experiment.learners", std::to_string(k43)});
-          ov.push_back({"world.random.worlds", std::to_string(kWorldsPerDensity)});
-          ov.push_back({"experiment.convergence_tolerance", num(config::paper_convergence_tolerance(rc), 6)});
-          auto results = r.run(dir + "/paper/section4_3.toml", ov);
-          for (const auto& a : results) {
-            // Error bars across the ten worlds, as the paper's figures.
-            std::vector<double> p, c, conv;
-            for (const auto& w : a.worlds) {
-              p.push_back(w.steady_path_length);
-              c.push_back(w.steady_collisions);
-              if (w.convergence_epoch >= 0) conv.push_back(w.convergence_epoch);
-            }
-            const auto ps = runner::summarize(p), cs = runner::summarize(c), vs = runner::summarize(conv);
-            table += rc_tag(rc) + "," + std::to_string(n) + "," + std::string(learner::algorithm_name(a.algorithm)) +
-                     "," + runner::csv_number(ps.mean) + "," + runner::csv_number(ps.sd) + "," +
-                     runner::csv_number(cs.mean) + "," + runner::csv_number(cs.sd) + "," +
-                     runner::csv_number(vs.mean) + "," + runner::csv_number(vs.sd) + "," +
-                     std::to_string(conv.size()) + "\n";
-          }
-          res43[{rc, n}] = std::move(results);
-        }
-      files.add("section4_3_density.csv", table);
-      md << "## Section 4.3: random worlds, γ = 0.995 (means over 10 worlds a density; ± one sd across worlds)\n\n"
-         << "| rc | obstacles | sat path | soft path | sat collisions | soft collisions | sat convergence | soft "
-            "convergence | ratio soft/sat |\n|---|---|---|---|---|---|---|---|---|\n";
-      double ratio_sum = 0;
-      int ratio_n = 0;
-      for (double rc : kRc43)
-        for (int n : kDensities) {
-          const auto& v = res43[{rc, n}];
-          const auto* s = find(v, Algorithm::Satisficing);
-          const auto* f = find(v, Algorithm::Softmax);
-          auto world_stat = [](const AlgorithmResult* a, int which) {
-            std::vector<double> xs;
-            for (const auto& w : a->worlds) {
-              if (which == 2 && w.convergence_epoch < 0) continue;
-              xs.push_back(which == 0 ? w.steady_path_length : which == 1 ? w.steady_collisions : w.convergence_epoch);
-            }
-            return runner::summarize(xs);
-          };
-          auto pm = [&](const AlgorithmResult* a, int which) {
-            const auto st = world_stat(a, which);
-            if (st.n == 0) return std::string("never");
-            return num(st.mean) + " ± " + num(st.sd, 2) +
-                   (which == 2 && st.n < a->worlds.size() ? " (" + std::to_string(st.n) + " worlds)" : "");
-          };
-          const auto sc = world_stat(s, 2), fc = world_stat(f, 2);
-          std::string ratio = "–";
-          if (sc.n > 0 && fc.n > 0 && sc.mean > 0) {
-            ratio = num(fc.mean / sc.mean);
-            ratio_sum += fc.mean / sc.mean;
-            ++ratio_n;
-          }
-          md << "| " << rc_tag(rc) << " | " << n << " | " << pm(s, 0) << " | " << pm(f, 0) << " | " << pm(s, 1)
-             << " | " << pm(f, 1) << " | " << pm(s, 2) << " | " << pm(f, 2) << " | " << ratio << " |\n";
-        }
-      md << "\nMean convergence ratio softmax / satisficing over all densities and slip levels: "
-         << (ratio_n > 0 ? num(ratio_sum / ratio_n) : std::string("n/a"))
-         << " (the paper: satisficing \"consistently reaches convergence more than twice as fast\", a ratio above "
-            "2).\n\nFigures 5–8: `fig5_path_rc0.99.png`, `fig6_path_rc0.60.png`, `fig7_collisions_rc0.99.png`, "
-            "`fig8_convergence_rc0.99.png`; data in `section4_3_density.csv`.\n\n";
+    const runner::PaperScale scale = scale_of(o);
+    const std::filesystem::path out = o.out_dir.empty() ? std::filesystem::path(kDefaultOut) : std::filesystem::path(o.out_dir);
+    runner::Shard shard;
+    if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
+    if (!o.emit.empty() && !o.shard.empty()) flag_error("--emit", "writes the script of every shard; drop --shard");
+    const Prepared p = prepare(scale);
+    if (!o.emit.empty()) return emit(o, scale, p, out);
+    if (!run(o, scale, p, out, shard)) {
+      std::printf("when every shard is done: satsim bench paper --from %s\n", out.string().c_str());
+      return kExitOk;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    md << "## Cost\n\n" << r.env_steps << " environment steps in " << num(wall, 4) << " s on " << r.threads
-       << " threads (" << num(static_cast<double>(r.env_steps) / wall / 1e6, 3) << " M steps/s overall).\n";
-    files.add("report.md", md.str());
-    files.write_to(out);
-
-    // Plots: optional, from the CSVs just written.
-    std::string note;
-    if (!have_gnuplot()) {
-      note = "\nNo PNG plots: gnuplot is not installed (`apt-get install gnuplot-nox`); the CSVs hold the data.\n";
-    } else {
-      bool ok = true;
-      if (want("4.2"))
-        ok &= plot(out, "fig4_collisions_rc0.99",
-                   "set title 'Figure 4: collisions per test trial, corridor world, rc = 0.99'\nset xlabel 'epoch'\n"
-                   "set ylabel 'mean collisions per test trial'\nplot for [a in 'satisficing softmax greedy'] "
-                   "'section4_2_curves.csv' using ((strcol(1) eq '0.99' && strcol(2) eq a) ? $3 : 1/0):5 "
-                   "with lines title a\n");
-      if (want("4.3")) {
-        const char* figs[4][4] = {{"fig5_path_rc0.99", "0.99", "4", "Figure 5: path length, rc = 0.99"},
-                                  {"fig6_path_rc0.60", "0.60", "4", "Figure 6: path length, rc = 0.60"},
-                                  {"fig7_collisions_rc0.99", "0.99", "6", "Figure 7: collisions, rc = 0.99"},
-                                  {"fig8_convergence_rc0.99", "0.99", "8", "Figure 8: convergence epoch, rc = 0.99"}};
-        for (const auto& f : figs) {
-          const int col = std::atoi(f[2]);
-          ok &= plot(out, f[0],
-                     std::string("set title '") + f[3] + "'\nset xlabel 'obstacles'\nset xrange [0:70]\n" +
-                         "plot for [a in 'satisficing softmax'] 'section4_3_density.csv' using (strcol(1) eq '" +
-                         f[1] + "' && strcol(3) eq a ? $2 : 1/0):" + std::to_string(col) + ":" +
-                         std::to_string(col + 1) + " with yerrorlines title a\n");
-        }
-      }
-      if (!ok) note = "\nSome plots failed: see the .gp scripts in this folder.\n";
-    }
-    if (!note.empty()) {
-      runner::OutputSet n;
-      n.add("report.md", md.str() + note);
-      n.write_to(out);
-    }
-    std::printf("%s", md.str().c_str());
-    std::printf("wrote %s/report.md\n", out.string().c_str());
+    report({out}, out, !o.quiet);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

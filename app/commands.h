@@ -48,12 +48,22 @@ struct RenderOptions {
 int render_command(const RenderOptions& options);
 
 struct BenchPaperOptions {
-  int learners = 0;       // 0 = the default scale (see bench_paper.cpp)
-  int epochs = 0;         // 0 = the default
-  std::string out_dir = "out/bench-paper";
+  int learners = 0;              // 0 = the default scale (runner/sweep_paper.h)
+  int epochs = 0;                // 0 = the default
+  std::vector<std::string> sections;  // empty = 4.2 4.3 4.4
+  std::string out_dir;           // default: out/bench-paper; with --from: the first --from folder
   int threads = 0;
-  std::vector<std::string> sections{"4.2", "4.3", "4.4"};
+  std::string shard;             // "I/N": only that shard of the runs; then report with --from
+  std::string emit;              // "slurm" or "parallel": write a cluster script into out_dir instead
+  std::size_t shards = 0;        // --emit: number of shards (0 = one per run)
+  std::string partition;         // --emit slurm, as for satsim sweep
+  std::string time = "04:00:00";
+  int cpus = 2;
+  int jobs = 0;                  // --emit parallel
+  std::vector<std::string> from; // report from these finished folders (one, or one per shard) without running
+  bool quiet = false;            // no progress line, no report on stdout
 };
+// The paper's Section 4 as sweeps (docs/SWEEPS.md, "The paper as sweeps").
 int bench_paper_command(const BenchPaperOptions& options);
 
 struct SweepOptions {

@@ -71,10 +71,22 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--learners", paper.learners, "Learners per configuration (the paper: 1000)")
       ->check(CLI::Range(1, 1000000));
   paper_cmd->add_option("--epochs", paper.epochs, "Learning epochs per learner")->check(CLI::Range(100, 100000000));
-  paper_cmd->add_option("--out", paper.out_dir, "Output folder");
+  paper_cmd->add_option("--out", paper.out_dir, "Output folder (default: out/bench-paper)");
   paper_cmd->add_option("--threads", paper.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   paper_cmd->add_option("--sections", paper.sections, "Which sections: 4.2 4.3 4.4")
       ->check(CLI::IsMember({"4.2", "4.3", "4.4"}));
+  paper_cmd->add_option("--shard", paper.shard, "I/N: run only shard I of N, then report with --from");
+  paper_cmd->add_option("--emit", paper.emit, "Write a cluster script into --out instead: slurm or parallel")
+      ->check(CLI::IsMember({"slurm", "parallel"}));
+  paper_cmd->add_option("--shards", paper.shards, "--emit: number of shards (default: one per run)")
+      ->check(CLI::Range(1, 1000000));
+  paper_cmd->add_option("--partition", paper.partition, "--emit slurm: partition (default: the cluster's)");
+  paper_cmd->add_option("--time", paper.time, "--emit slurm: time limit per array task (default 04:00:00)");
+  paper_cmd->add_option("--cpus", paper.cpus, "--emit slurm: CPUs per array task (default 2)")->check(CLI::Range(1, 1024));
+  paper_cmd->add_option("--jobs", paper.jobs, "--emit parallel: shards at once (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  paper_cmd->add_option("--from", paper.from, "Report from finished bench folders (one, or one per shard)");
+  paper_cmd->add_flag("--quiet", paper.quiet, "No progress line, no report on stdout");
 
   SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a sweep file's grid of runs (resumable, shardable)");

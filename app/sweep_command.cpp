@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "runner/output_set.h"
@@ -22,12 +23,6 @@ namespace {
 
 std::string absolute_text(const std::filesystem::path& p) {
   return std::filesystem::absolute(p).lexically_normal().string();
-}
-
-std::string self_executable() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("satsim") : p.string();
 }
 
 std::string job_name(const std::string& name) {
@@ -45,19 +40,6 @@ std::string format_duration(double s) {
   else
     std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
   return buf;
-}
-
-// A progress line with an ETA on stderr, only when stderr is a terminal.
-std::function<void(const runner::SweepProgress&)> progress_line(bool quiet) {
-  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
-  return [](const runner::SweepProgress& p) {
-    const double eta =
-        p.done > 0 ? p.elapsed_s * static_cast<double>(p.pending - p.done) / static_cast<double>(p.done) : 0.0;
-    std::fprintf(stderr, "\r  %zu/%zu runs  %5.1f%%  elapsed %s  eta %s   ", p.done, p.pending,
-                 p.pending > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.pending) : 100.0,
-                 format_duration(p.elapsed_s).c_str(), p.done > 0 ? format_duration(eta).c_str() : "?");
-    if (p.done == p.pending) std::fprintf(stderr, "\n");
-  };
 }
 
 int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::SweepPlan& plan) {
@@ -97,6 +79,24 @@ void write_tables(const std::vector<std::filesystem::path>& dirs, const std::fil
 
 }  // namespace
 
+std::string self_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("satsim") : p.string();
+}
+
+std::function<void(const runner::SweepProgress&)> sweep_progress_line(bool quiet) {
+  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
+  return [](const runner::SweepProgress& p) {
+    const double eta =
+        p.done > 0 ? p.elapsed_s * static_cast<double>(p.pending - p.done) / static_cast<double>(p.done) : 0.0;
+    std::fprintf(stderr, "\r  %zu/%zu runs  %5.1f%%  elapsed %s  eta %s   ", p.done, p.pending,
+                 p.pending > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.pending) : 100.0,
+                 format_duration(p.elapsed_s).c_str(), p.done > 0 ? format_duration(eta).c_str() : "?");
+    if (p.done == p.pending) std::fprintf(stderr, "\n");
+  };
+}
+
 int sweep_command(const SweepOptions& o) {
   runner::SweepSpec spec;
   runner::SweepPlan plan;
@@ -119,7 +119,7 @@ int sweep_command(const SweepOptions& o) {
     runner::SweepRunOptions ro;
     ro.threads = resolve_threads(o.threads);
     ro.shard = shard;
-    ro.progress = progress_line(o.quiet);
+    ro.progress = sweep_progress_line(o.quiet);
     const auto s = runner::run_sweep(plan, scenarios, out, ro);
     std::printf("sweep %s: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",
                 spec.name.c_str(), plan.runs.size(), s.in_shard, shard.index, shard.count, s.skipped, s.ran, s.wall_s,

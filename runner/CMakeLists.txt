@@ -10,4 +10,5 @@ target_link_libraries(satsim_runner PUBLIC satsim_render)
 # satsim check: expectations of scenario files against their runs.
 target_sources(satsim_runner PRIVATE check.cpp)
 # Sweeps: sweep files, expansion and plan, resumable execution, merge and report, cluster scripts.
-target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_merge.cpp sweep_emit.cpp)
+target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_merge.cpp sweep_emit.cpp
+  sweep_results.cpp sweep_paper.cpp)

@@ -13,6 +13,12 @@ struct EmitOptions {
   std::string sweep_file;          // paths as the jobs should see them (absolute is safest)
   std::string out_dir;
   std::string job_name = "satsim-sweep";
+  // What a shard runs after the executable, before `--out DIR --threads T --shard I/N`,
+  // as shell text; empty: `sweep <sweep_file>`. And what gathers the shards; empty:
+  // `merge <out_dir>`. (satsim bench paper: `bench paper --learners K ...` and
+  // `bench paper --from DIR`.)
+  std::string shard_command;
+  std::string finish_command;
   std::size_t shards = 0;          // 0 = one per run, at most kDefaultMaxShards
   // Slurm
   std::string partition;           // empty: the cluster's default partition

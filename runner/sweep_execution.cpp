@@ -56,21 +56,32 @@ bool run_finished(const std::filesystem::path& run_dir, const std::string& marke
 
 SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScenario>& scenarios,
                        const std::filesystem::path& dir, const SweepRunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(dir / "runs");
-  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+  return run_sweeps({{&plan, &scenarios, dir}}, options);
+}
 
+SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  struct Pending {
+    const SweepPart* part;
+    std::size_t index;
+    std::string marker;
+  };
   SweepSummary summary;
-  std::vector<std::size_t> pending;
-  std::vector<std::string> markers(plan.runs.size());
-  for (const auto& run : plan.runs) {
-    if (!options.shard.contains(run.index)) continue;
-    ++summary.in_shard;
-    markers[run.index] = run_marker(run, scenarios[run.index]);
-    if (run_finished(dir / "runs" / run.id, markers[run.index]))
-      ++summary.skipped;
-    else
-      pending.push_back(run.index);
+  std::vector<Pending> pending;
+  std::size_t offset = 0;
+  for (const auto& part : parts) {
+    std::filesystem::create_directories(part.dir / "runs");
+    write_file_atomic(part.dir / "sweep_plan.toml", plan_toml(*part.plan));
+    for (const auto& run : part.plan->runs) {
+      if (!options.shard.contains(offset + run.index)) continue;
+      ++summary.in_shard;
+      std::string marker = run_marker(run, (*part.scenarios)[run.index]);
+      if (run_finished(part.dir / "runs" / run.id, marker))
+        ++summary.skipped;
+      else
+        pending.push_back({&part, run.index, std::move(marker)});
+    }
+    offset += part.plan->runs.size();
   }
 
   const int threads = std::max(1, options.threads);
@@ -87,14 +98,15 @@ SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScen
   auto worker = [&] {
     for (std::size_t k; !failed.load() && (k = next.fetch_add(1)) < pending.size();) {
       try {
-        const std::size_t i = pending[k];
-        const auto results = run_grid_experiment(scenarios[i], eo);
-        auto files = gridworld_outputs(scenarios[i], results);
+        const Pending& p = pending[k];
+        const auto& scenario = (*p.part->scenarios)[p.index];
+        const auto results = run_grid_experiment(scenario, eo);
+        auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
-        const auto run_dir = dir / "runs" / plan.runs[i].id;
+        const auto run_dir = p.part->dir / "runs" / p.part->plan->runs[p.index].id;
         files.write_to(run_dir);
-        write_file_atomic(run_dir / "done", markers[i]);  // last: the run is complete
+        write_file_atomic(run_dir / "done", p.marker);  // last: the run is complete
         for (const auto& r : results) steps.fetch_add(r.env_steps);
       } catch (...) {
         std::lock_guard lock(m);

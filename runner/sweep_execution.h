@@ -47,6 +47,18 @@ struct SweepSummary {
 SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScenario>& scenarios,
                        const std::filesystem::path& dir, const SweepRunOptions& options);
 
+// One of several sweeps run as one (satsim bench paper: Sections 4.2/4.4 and 4.3).
+struct SweepPart {
+  const SweepPlan* plan = nullptr;
+  const std::vector<config::GridScenario>* scenarios = nullptr;
+  std::filesystem::path dir;  // the part's own output folder
+};
+
+// Runs the parts' unfinished runs in one pool of workers, so that no core idles
+// between parts. The runs are taken as concatenated in part order: the shard applies
+// to a run's position in the concatenation, so any N spreads every part's runs evenly.
+SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptions& options);
+
 // Text of a run's `done` marker, and whether `dir` holds a finished run with it.
 std::string run_marker(const SweepRun& run, const config::GridScenario& scenario);
 bool run_finished(const std::filesystem::path& run_dir, const std::string& marker);

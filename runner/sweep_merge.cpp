@@ -5,43 +5,13 @@
 #include <cstdio>
 #include <map>
 
-#include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "runner/statistics.h"
 #include "runner/sweep_plan.h"
+#include "runner/sweep_results.h"
 
 namespace satsim::runner {
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',')
-      out.emplace_back();
-    else
-      out.back() += c;
-  }
-  return out;
-}
-
-// The data rows of a CSV file with `columns` columns (the header is checked by count).
-std::vector<std::vector<std::string>> read_rows(const std::filesystem::path& path, std::size_t columns) {
-  const std::string text = read_file(path);
-  std::vector<std::vector<std::string>> rows;
-  std::size_t pos = 0;
-  int line = 0;
-  while (pos < text.size()) {
-    const auto end = text.find('\n', pos);
-    const std::string l = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    pos = end == std::string::npos ? text.size() : end + 1;
-    ++line;
-    auto fields = split(l);
-    if (fields.size() != columns)
-      throw InputError({path.string(), line, 1}, "", "expected " + std::to_string(columns) + " columns");
-    if (line > 1) rows.push_back(std::move(fields));
-  }
-  return rows;
-}
 
 double number(const std::string& text, const std::filesystem::path& path) {
   double v = 0;
@@ -95,33 +65,8 @@ bool is_algorithm_key(const std::string& k) { return k == "learner.algorithms" |
 }  // namespace
 
 SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
-  if (dirs.empty()) throw InputError({"<command line>", 0, 0}, "", "merge needs at least one sweep output folder");
-  const auto plan_file = dirs.front() / "sweep_plan.toml";
-  const std::string plan_text = read_file(plan_file);
-  for (const auto& d : dirs)
-    if (read_file(d / "sweep_plan.toml") != plan_text)
-      throw InputError({(d / "sweep_plan.toml").string(), 0, 0}, "",
-                       "a different sweep than " + plan_file.string() + " (or a different expansion of it)");
-  const SweepPlan plan = read_plan_toml(plan_text, plan_file.string());
-
-  std::vector<std::filesystem::path> run_dirs;
-  std::size_t missing = 0;
-  std::string first_missing;
-  for (const auto& run : plan.runs) {
-    std::filesystem::path found;
-    for (const auto& d : dirs)
-      if (std::filesystem::is_regular_file(d / "runs" / run.id / "done")) {
-        found = d / "runs" / run.id;
-        break;
-      }
-    if (found.empty() && missing++ == 0) first_missing = run.id;
-    run_dirs.push_back(found);
-  }
-  if (missing > 0)
-    throw InputError({plan_file.string(), 0, 0}, "",
-                     std::to_string(missing) + " of " + std::to_string(plan.runs.size()) +
-                         " runs are not finished (first: " + first_missing +
-                         "); run the missing shards (sweeping again resumes)");
+  const SweepPlan plan = read_sweep_plan(dirs);
+  const std::vector<std::filesystem::path> run_dirs = finished_run_dirs(plan, dirs);
 
   const auto seed_axis = std::find(plan.axes.begin(), plan.axes.end(), "seed") - plan.axes.begin();
   auto paired = [&](std::size_t a) {
@@ -142,7 +87,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   std::map<std::string, Arm> group_arms;
   for (const auto& run : plan.runs) {
     const auto& rd = run_dirs[run.index];
-    for (const auto& row : read_rows(rd / "sweep_algorithms.csv", 9)) {
+    for (const auto& row : read_csv_rows(rd / "sweep_algorithms.csv", 9)) {
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (const auto& v : run.values) (csv += ',') += csv_field(v);
@@ -171,7 +116,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
       group_cells[group_key] = gcells;
     }
     const auto worlds_file = rd / "sweep_worlds.csv";
-    for (const auto& row : read_rows(worlds_file, 7)) {
+    for (const auto& row : read_csv_rows(worlds_file, 7)) {
       Unit u{run.seed, static_cast<int>(number(row[1], worlds_file)), number(row[4], worlds_file),
              number(row[5], worlds_file), number(row[6], worlds_file)};
       const std::string& algorithm = row[0];

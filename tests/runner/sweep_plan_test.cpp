@@ -142,13 +142,15 @@ TEST(SweepPlan, ShippedSweepsExpandAndValidate) {
   // A seed axis is used as given: the bench's own seed, nothing derived.
   const SweepSpec b42 = read_sweep_file(kDir + "/bench_paper_4_2.toml");
   const SweepPlan p42 = expand_sweep(b42);
-  ASSERT_EQ(p42.runs.size(), 3u);
+  ASSERT_EQ(p42.runs.size(), 12u);  // 3 slip levels x 4 algorithms, one run each
   for (const auto& r : p42.runs) {
     EXPECT_EQ(r.seed, 4200u);
-    EXPECT_EQ(r.overrides.back().key_path, "world.rc");
+    EXPECT_EQ(r.overrides.back().key_path, "learner.algorithms");
   }
-  EXPECT_EQ(load_sweep_scenarios(b42, p42)[2].rc, 0.99);
-  const std::pair<const char*, std::size_t> others[] = {{"/bench.toml", 16}, {"/bench_paper_4_3.toml", 14}};
+  const auto s42 = load_sweep_scenarios(b42, p42);
+  EXPECT_EQ(s42[11].rc, 0.99);
+  EXPECT_EQ(s42[11].algorithms, std::vector<learner::Algorithm>{learner::Algorithm::NormalizedSoftmax});
+  const std::pair<const char*, std::size_t> others[] = {{"/bench.toml", 16}, {"/bench_paper_4_3.toml", 28}};
   for (const auto& [f, runs] : others) {
     const SweepSpec s = read_sweep_file(kDir + f);
     EXPECT_EQ(load_sweep_scenarios(s, expand_sweep(s)).size(), runs) << f;

@@ -1,0 +1,51 @@
+#!/bin/sh
+# ctest satsim_bench_paper_cli: `satsim bench paper` through the sweeps at a tiny scale.
+# The report and its CSVs are the same bytes on 1 and 2 threads, when run as 3 shards in
+# one folder then `--from`, and as 3 shards in 3 folders then `--from A B C --out D`; a
+# folder with a shard missing does not report (exit 2, one line naming the missing runs);
+# --emit slurm writes a job array of one task per run that ends with `--from`.
+# Usage: bench_paper_cli_test.sh SATSIM WORK_DIR
+satsim=$1 work=$2
+fail() { echo "FAIL: $*" >&2; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
+tiny="--learners 2 --epochs 100 --quiet"
+files="report.md section4_2_table.csv section4_2_curves.csv section4_3_density.csv sweep-4.2/results.csv
+       sweep-4.2/report.md sweep-4.3/results.csv sweep-4.3/report.md"
+same() {  # same FOLDER: its files equal those of $work/one
+  for f in $files; do
+    [ -s "$work/one/$f" ] || fail "missing $f"
+    cmp -s "$work/one/$f" "$1/$f" || fail "$f differs between $work/one and $1"
+  done
+}
+
+"$satsim" bench paper $tiny --threads 1 --out "$work/one" >/dev/null || fail "1 thread: exit $?"
+grep -q '^| path length | satisficing |' "$work/one/report.md" || fail "no Section 4.2 table"
+grep -q '^Mean convergence ratio softmax / satisficing' "$work/one/report.md" || fail "no Section 4.3 ratio"
+grep -q '^## Section 4.4' "$work/one/report.md" || fail "no Section 4.4 table"
+"$satsim" bench paper $tiny --threads 2 --out "$work/two" >/dev/null || fail "2 threads: exit $?"
+same "$work/two"
+
+for i in 0 1 2; do
+  "$satsim" bench paper $tiny --threads 1 --shard $i/3 --out "$work/shared" >/dev/null || fail "shard $i: exit $?"
+  "$satsim" bench paper $tiny --threads 2 --shard $i/3 --out "$work/s$i" >/dev/null || fail "shard $i alone: exit $?"
+done
+[ ! -e "$work/shared/report.md" ] || fail "a shard wrote the report"
+"$satsim" bench paper --from "$work/shared" --quiet >/dev/null || fail "--from: exit $?"
+same "$work/shared"
+"$satsim" bench paper --from "$work/s0" "$work/s1" "$work/s2" --out "$work/merged" --quiet >/dev/null \
+  || fail "--from three folders: exit $?"
+same "$work/merged"
+
+"$satsim" bench paper --from "$work/s0" "$work/s1" --quiet >/dev/null 2>"$work/missing.err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "a missing shard: exit $rc, expected 2"
+[ "$(wc -l <"$work/missing.err")" -eq 1 ] && grep -q 'runs are not finished' "$work/missing.err" \
+  || fail "a missing shard: message was $(cat "$work/missing.err")"
+
+"$satsim" bench paper --learners 1000 --emit slurm --out "$work/cluster" >/dev/null || fail "--emit slurm: exit $?"
+script="$work/cluster/bench_paper.slurm"
+grep -q '^#SBATCH --array=0-39$' "$script" || fail "--emit slurm: not 40 tasks: $(cat "$script")"
+grep -q 'bench paper --learners 1000 --epochs 20000 --sections 4.2 4.3 4.4 --quiet --out ' "$script" \
+  || fail "--emit slurm: shard command: $(cat "$script")"
+grep -q "When all tasks are done: .* bench paper --from " "$script" || fail "--emit slurm: no --from step"
+echo "bench paper: ok"
