@@ -54,6 +54,13 @@ std::filesystem::path resolve(const std::filesystem::path& base_dir, const std::
   return std::filesystem::absolute(path).lexically_normal();
 }
 
+// A file read at load time, named in errors as the user gave it (relative to the
+// scenario's folder), like a gridworld map; resolve() is for paths the effective
+// scenario writes back.
+std::filesystem::path as_given(const std::filesystem::path& base_dir, const std::string& p) {
+  return (base_dir / p).lexically_normal();
+}
+
 void read_simulation(Section& root, FollowingScenario& s) {
   auto sec = root.section("simulation");
   if (!sec) return;
@@ -104,7 +111,7 @@ void read_vehicles(Section& root, FollowingScenario& s) {
 std::vector<car::SpeedKnot> knots_from(Section& sec, const std::filesystem::path& base_dir) {
   if (sec.has("trace_file") && sec.has("times_s")) sec.fail("times_s", "give trace_file or times_s, not both");
   if (sec.has("trace_file")) {
-    const std::filesystem::path p = resolve(base_dir, sec.text("trace_file", ""));
+    const std::filesystem::path p = as_given(base_dir, sec.text("trace_file", ""));
     try {
       return car::LeadProfile::recorded_trace(p).knots();
     } catch (const InputError& e) {
@@ -214,12 +221,43 @@ void read_lognormal(Section& sec, const std::string& prefix, car::LognormalSecon
   if (d.min_s > d.max_s) sec.fail(prefix + "_max_s", "must be >= " + prefix + "_min_s");
 }
 
+// The scripted trainer's numeric settings, each range checked at its key; the driver's own
+// check (sim/car/driver_scripted.h) then covers the script and reports at the table.
+void read_scripted_settings(Section& sec, car::ScriptedDriverParams& p) {
+  p.speed_time_constant_s = sec.number("speed_time_constant_s", p.speed_time_constant_s, open_closed(0.0, 60.0));
+  p.max_accel_mps2 = sec.number("max_accel_mps2", p.max_accel_mps2, open_closed(0.0, 10.0));
+  p.foot_transfer_s = sec.number("foot_transfer_s", p.foot_transfer_s, closed(0.0, 5.0));
+  p.brake_margin_mps2 = sec.number("brake_margin_mps2", p.brake_margin_mps2, closed(0.0, 10.0));
+  p.tracking_foot.stiffness_Npm =
+      sec.number("tracking_stiffness_Npm", p.tracking_foot.stiffness_Npm, open_closed(0.0, 1e5));
+  p.tracking_foot.damping_Nspm = sec.number("tracking_damping_Nspm", p.tracking_foot.damping_Nspm, closed(0.0, 1e4));
+  model_check(sec, [&] { car::check_scripted_driver_params(p); });
+}
+
+// A speed schedule (time_s, speed_mps) instead of a pedal trace.
+void read_speed_schedule(Section& sec, car::ScriptedDriverParams& p) {
+  p.kind = car::ScriptedDriverParams::Kind::SpeedSchedule;
+  for (const char* key : {"trace_file", "pedal", "brake"})
+    if (sec.has(key)) sec.fail(key, "give speed_mps or a pedal trace, not both");
+  const std::vector<double> t = sec.number_list("time_s", {}, at_least(0.0));
+  const std::vector<double> v = sec.number_list("speed_mps", {}, closed(0.0, 60.0));
+  if (v.empty()) sec.fail("speed_mps", "must not be empty");
+  if (t.size() != v.size()) sec.fail("speed_mps", "must have as many values as time_s");
+  p.speed_schedule.clear();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i > 0 && !(t[i] > t[i - 1])) sec.fail("time_s", "must be strictly increasing");
+    p.speed_schedule.push_back({t[i], v[i]});
+  }
+}
+
 void read_scripted(Section& sec, FollowingScenario& s, const std::filesystem::path& base_dir) {
   car::ScriptedDriverParams& p = s.trainer.scripted;
   p.kind = car::ScriptedDriverParams::Kind::PedalTrace;
   if (sec.has("trace_file") && sec.has("time_s")) sec.fail("time_s", "give trace_file or time_s, not both");
-  if (sec.has("trace_file")) {
-    const std::filesystem::path path = resolve(base_dir, sec.text("trace_file", ""));
+  if (sec.has("speed_mps")) {
+    read_speed_schedule(sec, p);
+  } else if (sec.has("trace_file")) {
+    const std::filesystem::path path = as_given(base_dir, sec.text("trace_file", ""));
     try {
       p.pedal_trace = car::load_pedal_trace_csv(path);
     } catch (const InputError& e) {
@@ -239,6 +277,7 @@ void read_scripted(Section& sec, FollowingScenario& s, const std::filesystem::pa
       p.pedal_trace.push_back({t[i], pos[i], brake[i]});
     }
   }
+  read_scripted_settings(sec, p);
   sec.finish();
 }
 
@@ -329,7 +368,7 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
     if (!text.empty()) {
       p.policy_file = resolve(base_dir, text).string();
       if (!std::filesystem::is_regular_file(p.policy_file))
-        sec->fail("policy", "no such table file: " + p.policy_file);
+        sec->fail("policy", "no such table file: " + as_given(base_dir, text).string());
     }
   }
   if (p.run == PhaseSpec::Run::Test && p.policy_file.empty())
@@ -493,13 +532,31 @@ toml::table drivers_toml(const FollowingScenario& s) {
                                   {"alert_onset_N", d.alert.onset_N},
                                   {"alert_response_s", d.alert.response_s}}}};
   if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
-    std::vector<double> time, pedal, brake;
-    for (const auto& pt : s.trainer.scripted.pedal_trace) {
-      time.push_back(pt.time_s);
-      pedal.push_back(pt.pedal_position);
-      brake.push_back(pt.brake);
+    const car::ScriptedDriverParams& sp = s.trainer.scripted;
+    toml::table sc{{"speed_time_constant_s", sp.speed_time_constant_s},
+                   {"max_accel_mps2", sp.max_accel_mps2},
+                   {"foot_transfer_s", sp.foot_transfer_s},
+                   {"brake_margin_mps2", sp.brake_margin_mps2},
+                   {"tracking_stiffness_Npm", sp.tracking_foot.stiffness_Npm},
+                   {"tracking_damping_Nspm", sp.tracking_foot.damping_Nspm}};
+    std::vector<double> time, pedal, brake, speed;
+    if (sp.kind == car::ScriptedDriverParams::Kind::SpeedSchedule) {
+      for (const auto& pt : sp.speed_schedule) {
+        time.push_back(pt.time_s);
+        speed.push_back(pt.speed_mps);
+      }
+      sc.insert("speed_mps", list(speed));
+    } else {
+      for (const auto& pt : sp.pedal_trace) {
+        time.push_back(pt.time_s);
+        pedal.push_back(pt.pedal_position);
+        brake.push_back(pt.brake);
+      }
+      sc.insert("pedal", list(pedal));
+      sc.insert("brake", list(brake));
     }
-    t.insert("scripted", toml::table{{"time_s", list(time)}, {"pedal", list(pedal)}, {"brake", list(brake)}});
+    sc.insert("time_s", list(time));
+    t.insert("scripted", std::move(sc));
   }
   return t;
 }

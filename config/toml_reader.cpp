@@ -104,9 +104,10 @@ Document parse_document(std::string_view text, const std::string& file, const st
       }
       walked += (walked.empty() ? "" : ".") + part;
       toml::node* child = table->get(part);
-      if (child == nullptr) {
+      if (child == nullptr) {  // a table the override creates is located at the command line too
         table->insert(part, toml::table{});
         child = table->get(part);
+        doc.overridden_keys.insert(walked);
       }
       if (!child->is_table())
         throw InputError({kCommandLine, 0, 0}, walked, "--set " + o.key_path + ": '" + walked + "' is " +
@@ -153,6 +154,7 @@ void Section::fail(std::string_view key, const std::string& message) const {
 }
 
 void Section::fail_here(const std::string& message) const {
+  if (doc_->overridden_keys.count(path_) != 0) throw InputError({kCommandLine, 0, 0}, path_, message);
   const toml::source_region& src = table_->source();
   throw InputError({doc_->file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
                    path_, message);

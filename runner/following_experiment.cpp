@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "learner/satisficing_sets.h"
+#include "runner/first_failure.h"
 #include "runner/following_segment.h"
 #include "sim/car/sensors.h"
 
@@ -41,6 +42,7 @@ SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverP
     seg.lead_seed = derive_named_seed(s.seed, "lead_segment", 2 * i + k);
     seg.duration_s = s.phases.test_duration_s;
     seg.hold_s = s.learner.test_hold_s;
+    seg.label = "subject " + std::to_string(subject.index) + ", " + (haptic ? "haptic" : "passive") + " segment";
     auto choose = [&](std::int32_t state) { return haptic ? policy[static_cast<std::size_t>(state)] : 0; };
     SegmentResult r = drive_segment(s, seg, s.output.segment_logs, choose, [](const Decision&) {});
     (haptic ? out.haptic : out.passive) = r.metrics;
@@ -73,16 +75,10 @@ std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
   const std::size_t n = population.size() - 1;
   std::vector<SubjectResult> results(n);
   std::atomic<std::size_t> next{0}, done{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
+  FirstFailure failures;  // the lowest subject's error, whatever the thread count
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      try {
-        results[i] = run_subject(s, population[i + 1], policy);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
+      failures.run(i, [&] { results[i] = run_subject(s, population[i + 1], policy); });
       done.fetch_add(1);
     }
   };
@@ -102,7 +98,7 @@ std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
     work();
   }
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  failures.rethrow();
   return results;
 }
 

@@ -11,14 +11,20 @@
 // is reached. The decision's record (start state, action, steps, share of comfortable
 // steps, collision, end state) goes to the decider's `decided` callback; an unfinished
 // decision at the end of the segment is dropped.
+//
+// After every physics step the quantities that feed learning, metrics and logs must be
+// finite (sim/car/finite_check.h); the first that is not stops the segment with a
+// NumericalError "LABEL, t = 312.467 s: ego speed (ego_speed_mps) is nan" (segment time).
 
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "config/following_scenario.h"
+#include "core/numerical_error.h"
 #include "runner/following_metrics.h"
 #include "sim/car/car_following_sim.h"
+#include "sim/car/finite_check.h"
 #include "sim/car/step_log.h"
 
 namespace satsim::runner {
@@ -31,6 +37,7 @@ struct Decision {
   bool collision = false;
   bool episode_ended = false;    // EndEpisode response: the next state starts a new episode
   std::int32_t next_state = 0;   // state bin on the decision's last step
+  double end_time_s = 0.0;       // segment time at the end of its last step
 };
 
 // Who drives a segment and with what randomness.
@@ -42,6 +49,7 @@ struct SegmentSpec {
   std::uint64_t lead_seed = 1;        // random-braking draws
   double duration_s = 60.0;
   double hold_s = 0.25;
+  std::string label = "segment";      // names the segment in errors: "training", "subject 3, haptic"
 };
 
 car::CarFollowingParams sim_params(const config::FollowingScenario& s, const SegmentSpec& seg);
@@ -53,6 +61,20 @@ std::int32_t initial_state(const config::FollowingScenario& s);
 // Steps between logged rows for a log rate (0 = every step).
 std::uint64_t log_every_steps(double log_rate_hz, double dt_s);
 
+// Throws NumericalError("label, t = ... s", "ego speed (ego_speed_mps) is nan") on the
+// first non-finite quantity of a step; time_s is the segment time of the step's end.
+inline void check_finite_step(const car::StepRecord& r, const car::ComfortMeasures& c, const std::string& label,
+                              double time_s) {
+  if (const auto bad = car::first_non_finite(r, c)) [[unlikely]]
+    throw NumericalError(label + ", " + time_text(time_s), std::string(bad->name) + " (" + std::string(bad->column) +
+                                                              ") is " + value_text(bad->value));
+}
+
+// The default step filter of drive_segment: the record as the simulator made it.
+struct UnfilteredSteps {
+  const car::StepRecord& operator()(const car::StepRecord& r) const { return r; }
+};
+
 struct SegmentResult {
   SegmentMetrics metrics;
   std::string log_csv;        // step_log.h CSV, decimated; empty unless asked for
@@ -61,10 +83,11 @@ struct SegmentResult {
 
 // Drives one segment. choose(state) -> action for a new decision; decided(const Decision&)
 // after each finished one. A new episode (after an EndEpisode collision) starts a fresh
-// simulator with the next sim seed; time runs on.
-template <class Choose, class Decided>
+// simulator with the next sim seed; time runs on. filter(record) -> const StepRecord& is a
+// test seam (a test poisons a step with it to reach the finite check); the default is free.
+template <class Choose, class Decided, class Filter = UnfilteredSteps>
 SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpec& seg, bool keep_log,
-                            Choose&& choose, Decided&& decided) {
+                            Choose&& choose, Decided&& decided, Filter&& filter = {}) {
   const double dt = s.world.dt_s;
   const auto total_steps = static_cast<std::uint64_t>(std::llround(seg.duration_s / dt));
   const auto min_hold = static_cast<std::uint64_t>(std::ceil(seg.hold_s / dt - 1e-9));
@@ -91,7 +114,8 @@ SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpe
       std::uint64_t comfortable = 0;
       bool done = false;
       while (!done && step < total_steps) {
-        const car::StepRecord& r = sim.step();
+        const car::StepRecord& r = filter(sim.step());
+        check_finite_step(r, sim.comfort(), seg.label, static_cast<double>(step + 1) * dt);
         metrics.add(r, sim.comfort());
         if (keep_log && step % every == 0) {
           car::StepRecord row = r;
@@ -104,6 +128,7 @@ SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpe
         d.collision |= r.collision != 0;
         d.episode_ended = sim.ended();
         d.next_state = r.state_bin;
+        d.end_time_s = static_cast<double>(step) * dt;
         done = d.collision || d.episode_ended || (d.steps >= min_hold && r.state_bin != d.state) ||
                (max_hold > 0 && d.steps >= max_hold);
       }

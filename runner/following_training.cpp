@@ -1,5 +1,6 @@
 #include "runner/following_training.h"
 
+#include "learner/finite_guard.h"
 #include "learner/satisficing_learner.h"
 #include "runner/following_segment.h"
 #include "sim/car/sensors.h"
@@ -25,6 +26,7 @@ TrainingResult train_pedal(const config::FollowingScenario& s, const car::Driver
   seg.lead_seed = derive_named_seed(s.seed, "lead_train");
   seg.duration_s = s.phases.train_duration_s;
   seg.hold_s = s.learner.train_hold_s;
+  seg.label = "training";
 
   std::uint64_t epoch = 0;
   auto choose = [&](std::int32_t state) {
@@ -38,6 +40,11 @@ TrainingResult train_pedal(const config::FollowingScenario& s, const car::Driver
     learner.begin_epoch(epoch++);
     learner.update(static_cast<learner::StateId>(d.state), static_cast<learner::ActionId>(d.action), r,
                    static_cast<learner::StateId>(d.next_state), d.collision || d.episode_ended, rng);
+    learner::check_finite_update(learner.tables(), static_cast<learner::StateId>(d.state),
+                                 static_cast<learner::ActionId>(d.action), [&] {
+                                   return "pedal learner, decision " + std::to_string(epoch - 1) + ", " +
+                                          time_text(d.end_time_s);
+                                 });
   };
   SegmentResult r = drive_segment(s, seg, true, choose, decided);
   out.decisions = r.decisions;

@@ -7,10 +7,13 @@
 #include <condition_variable>
 #include <thread>
 
+#include "core/numerical_error.h"
 #include "core/rng.h"
+#include "learner/finite_guard.h"
 #include "learner/normalized_softmax_learner.h"
 #include "learner/q_learner.h"
 #include "learner/satisficing_learner.h"
+#include "runner/first_failure.h"
 #include "runner/statistics.h"
 #include "sim/gridworld/grid_map.h"
 #include "sim/gridworld/random_world.h"
@@ -54,6 +57,7 @@ LearnerTrace train_and_test(Learner& agent, const grid::GridWorld& world, const 
       }
       const grid::GridStep r = world.step(s, a, learn_rng);
       agent.update(s, a, r.reward, r.next, r.terminal, learn_rng);
+      learner::check_finite_update(agent.tables(), s, a, [&] { return "epoch " + std::to_string(epoch); });
       ++t.env_steps;
       if (r.terminal) break;
       s = r.next;
@@ -213,15 +217,24 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
     std::vector<LearnerTrace> traces(total);
     const bool keep_all = s.tables == config::TableOutput::All;
     std::vector<learner::Tables> tables(keep_all ? total : (s.tables == config::TableOutput::First ? 1 : 0));
+    FirstFailure failures;  // the lowest-numbered learner's error, whatever the thread count
     auto job = [&](std::size_t i) {
       const int w = static_cast<int>(i / per_world), k = static_cast<int>(i % per_world);
       learner::Tables* out = keep_all ? &tables[i] : (i == 0 && !tables.empty() ? &tables[0] : nullptr);
-      traces[i] = run_learner(res.algorithm, worlds[static_cast<std::size_t>(w)], s, learner_seed(s.seed, w, k), out);
+      failures.run(i, [&] {
+        try {
+          traces[i] = run_learner(res.algorithm, worlds[static_cast<std::size_t>(w)], s, learner_seed(s.seed, w, k), out);
+        } catch (const NumericalError& e) {
+          throw e.within(std::string(learner::algorithm_name(res.algorithm)) + ", world " + std::to_string(w) +
+                         ", learner " + std::to_string(k));
+        }
+      });
     };
     auto progress = [&](std::size_t done, std::size_t n) {
       if (options.progress) options.progress(ai * n + done, s.algorithms.size() * n);
     };
     parallel_for(total, options.threads, job, progress);
+    failures.rethrow();
 
     std::vector<const LearnerTrace*> all;
     for (const auto& t : traces) {

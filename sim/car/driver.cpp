@@ -1,8 +1,17 @@
 #include "sim/car/driver.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace satsim::car {
+
+void check_foot_admittance(const FootAdmittance& foot, const std::string& field) {
+  if (!(std::isfinite(foot.stiffness_Npm) && foot.stiffness_Npm > 0.0 && foot.stiffness_Npm <= 1e5))
+    throw std::invalid_argument(field + ".stiffness_Npm is out of range");
+  if (!(std::isfinite(foot.damping_Nspm) && foot.damping_Nspm >= 0.0 && foot.damping_Nspm <= 1e4))
+    throw std::invalid_argument(field + ".damping_Nspm is out of range");
+}
 
 FootCommand foot_on_gas(const PedalParams& pedal, const FootAdmittance& foot, double position) {
   const double target = std::clamp(position, 0.0, 1.0);

@@ -3,6 +3,8 @@
 // (a foot command on the gas pedal and a brake pedal position), the foot's admittance
 // modes, and the inversion of the powertrain from a wanted acceleration to pedals.
 
+#include <string>
+
 #include "sim/car/pedal.h"
 #include "sim/car/vehicle_params.h"
 
@@ -46,6 +48,13 @@ struct FootParams {
     return mode == FootMode::GiveWay ? give_way : mode == FootMode::Resist ? resist : relax;
   }
 };
+
+// Throws std::invalid_argument("<field>.stiffness_Npm is out of range", or damping_Nspm)
+// unless stiffness is in (0, 1e5] N/m and damping in [0, 1e4] N s/m: a foot of no
+// stiffness never pulls the pedal toward its target, and 100 kN/m (5x the scripted
+// tracking foot) keeps omega * h = 0.66 on 1 kg at 120 Hz and 4 substeps, inside the
+// pedal integrator's stability limit of 2.
+void check_foot_admittance(const FootAdmittance& foot, const std::string& field);
 
 // The foot pressing the gas pedal toward `position`, holding the passive spring there.
 FootCommand foot_on_gas(const PedalParams& pedal, const FootAdmittance& foot, double position);

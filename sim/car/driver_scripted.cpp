@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 #include <system_error>
 
@@ -62,6 +63,9 @@ std::vector<PedalTracePoint> parse_pedal_trace_csv(std::string_view text, const 
       if (field.empty() || res.ec != std::errc() || res.ptr != last) {
         throw InputError({file, line, column}, kNames[count], "not a number: \"" + std::string(field) + "\"");
       }
+      if (count == 0 && !std::isfinite(values[0])) {
+        throw InputError({file, line, column}, kNames[0], "must be finite, got " + std::string(field));
+      }
       if (count > 0 && !(values[count] >= 0.0 && values[count] <= 1.0)) {
         throw InputError({file, line, column}, kNames[count], "must be in [0, 1], got " + std::string(field));
       }
@@ -108,19 +112,38 @@ SpeedSchedulePoint speed_schedule_at(const std::vector<SpeedSchedulePoint>& sche
   return {time_s, a.speed_mps + slope * (time_s - a.time_s)};
 }
 
+void check_scripted_driver_params(const ScriptedDriverParams& p) {
+  auto require = [](bool ok, const std::string& field) {
+    if (!ok) throw std::invalid_argument("scripted." + field + " is out of range");
+  };
+  auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; };  // false for NaN
+  auto times_ok = [](const auto& points) {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!std::isfinite(points[i].time_s) || (i > 0 && !(points[i].time_s > points[i - 1].time_s))) return false;
+    return !points.empty();
+  };
+  if (p.kind == ScriptedDriverParams::Kind::PedalTrace) {
+    require(times_ok(p.pedal_trace), "pedal_trace (non-empty, finite increasing times)");
+    for (const auto& pt : p.pedal_trace) {
+      require(in(pt.pedal_position, 0.0, 1.0), "pedal_trace.pedal_position");
+      require(in(pt.brake, 0.0, 1.0), "pedal_trace.brake");
+    }
+  } else {
+    require(times_ok(p.speed_schedule), "speed_schedule (non-empty, finite increasing times)");
+    for (const auto& pt : p.speed_schedule) require(in(pt.speed_mps, 0.0, 60.0), "speed_schedule.speed_mps");
+  }
+  require(p.speed_time_constant_s > 0.0 && p.speed_time_constant_s <= 60.0, "speed_time_constant_s");
+  require(p.max_accel_mps2 > 0.0 && p.max_accel_mps2 <= 10.0, "max_accel_mps2");
+  require(in(p.foot_transfer_s, 0.0, 5.0), "foot_transfer_s");
+  require(in(p.brake_margin_mps2, 0.0, 10.0), "brake_margin_mps2");
+  check_foot_admittance(p.tracking_foot, "scripted.tracking_foot");
+}
+
 ScriptedDriver::ScriptedDriver(const ScriptedDriverParams& params, const VehicleParams& vehicle,
                                const PedalParams& pedal, double dt_s)
     : params_(params), vehicle_(vehicle), pedal_(pedal), dt_s_(dt_s),
       placement_(params.foot_transfer_s, params.brake_margin_mps2) {
-  auto increasing = [](const auto& points) {
-    return std::adjacent_find(points.begin(), points.end(),
-                              [](const auto& a, const auto& b) { return !(a.time_s < b.time_s); }) == points.end();
-  };
-  const bool trace = params_.kind == ScriptedDriverParams::Kind::PedalTrace;
-  if (trace ? (params_.pedal_trace.empty() || !increasing(params_.pedal_trace))
-            : (params_.speed_schedule.empty() || !increasing(params_.speed_schedule))) {
-    throw std::invalid_argument("scripted driver: empty script or times that do not increase");
-  }
+  check_scripted_driver_params(params_);
 }
 
 const DriverOutput& ScriptedDriver::step(const DriverObservation& obs) {

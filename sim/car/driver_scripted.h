@@ -52,9 +52,16 @@ PedalTracePoint pedal_trace_at(const std::vector<PedalTracePoint>& trace, double
 SpeedSchedulePoint speed_schedule_at(const std::vector<SpeedSchedulePoint>& schedule, double time_s,
                                      double* slope_mps2 = nullptr);
 
+// Throws std::invalid_argument naming the field ("scripted.speed_time_constant_s is out of
+// range") unless: the script in use is non-empty with finite, strictly increasing times,
+// pedal and brake in [0, 1] and speeds in [0, 60] m/s; speed_time_constant_s in (0, 60] s
+// (it divides the speed error); max_accel_mps2 in (0, 10]; foot_transfer_s in [0, 5] s;
+// brake_margin_mps2 in [0, 10]; the tracking foot as check_foot_admittance.
+void check_scripted_driver_params(const ScriptedDriverParams& p);
+
 class ScriptedDriver {
  public:
-  // Throws std::invalid_argument on an empty or non-increasing script.
+  // Throws std::invalid_argument as check_scripted_driver_params.
   ScriptedDriver(const ScriptedDriverParams& params, const VehicleParams& vehicle, const PedalParams& pedal,
                  double dt_s);
   const DriverOutput& step(const DriverObservation& obs);

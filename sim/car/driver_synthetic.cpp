@@ -84,13 +84,18 @@ void check_synthetic_driver_params(const SyntheticDriverParams& p) {
   auto require = [](bool ok, const char* field) {
     if (!ok) throw std::invalid_argument(std::string("driver.") + field + " is out of range");
   };
+  // Every bound is finite: an infinite noise or time constant passes ">= 0" and turns the
+  // percept into NaN on the first step.
   require(p.reaction_delay_s >= 0.0 && p.reaction_delay_s <= 5.0, "reaction_delay_s");
   require(p.gap_noise_rel_sd >= 0.0 && p.gap_noise_rel_sd < 0.5, "gap_noise_rel_sd");
-  require(p.closing_speed_noise_sd_mps >= 0.0, "closing_speed_noise_sd_mps");
-  require(p.noise_correlation_s > 0.0, "noise_correlation_s");
-  require(p.noise_smoothing_s >= 0.0, "noise_smoothing_s");
-  require(p.foot_transfer_s >= 0.0, "foot_transfer_s");
-  require(p.brake_margin_mps2 >= 0.0, "brake_margin_mps2");
+  require(p.closing_speed_noise_sd_mps >= 0.0 && p.closing_speed_noise_sd_mps <= 10.0, "closing_speed_noise_sd_mps");
+  require(p.noise_correlation_s > 0.0 && std::isfinite(p.noise_correlation_s), "noise_correlation_s");
+  require(p.noise_smoothing_s >= 0.0 && std::isfinite(p.noise_smoothing_s), "noise_smoothing_s");
+  require(p.foot_transfer_s >= 0.0 && p.foot_transfer_s <= 5.0, "foot_transfer_s");
+  require(p.brake_margin_mps2 >= 0.0 && std::isfinite(p.brake_margin_mps2), "brake_margin_mps2");
+  check_foot_admittance(p.foot.give_way, "driver.foot.give_way");
+  check_foot_admittance(p.foot.relax, "driver.foot.relax");
+  check_foot_admittance(p.foot.resist, "driver.foot.resist");
 }
 
 }  // namespace satsim::car

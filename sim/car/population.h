@@ -19,7 +19,8 @@ struct UniformRange {
 };
 
 // Ranges around the defaults, wide enough to span cautious to assertive car following
-// (Treiber & Kesting's calibrated IDM ranges: a 0.8-1.5, b 1.2-2, T 1-2 s, s0 1.5-3 m).
+// (a, b and s0 are Treiber & Kesting's calibrated IDM ranges: a 0.8-1.5, b 1.2-2, s0 1.5-3 m;
+// T is drawn from 1.0-2.2 s, their 1-2 s widened at the cautious end).
 struct PopulationParams {
   int count = 13;                                 // trainer + 12 subjects
   UniformRange max_accel_mps2 = {0.8, 1.5};

@@ -88,9 +88,10 @@ TEST(CatalogueManifest, HasAtLeastFiftyCasesAndEveryFileIsListed) {
   const auto cases = load_cases();
   EXPECT_GE(cases.size(), 50u);
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
-    if (entry.path().extension() != ".toml" || entry.path().filename() == "valid.toml") continue;
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".toml" || name == "valid.toml" || name == "valid_following.toml") continue;
     bool listed = false;
-    for (const auto& c : cases) listed = listed || c.file == entry.path().filename().string();
+    for (const auto& c : cases) listed = listed || c.file == name;
     EXPECT_TRUE(listed) << entry.path().filename() << " is not in catalogue.tsv";
   }
 }

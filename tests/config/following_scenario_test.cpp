@@ -134,6 +134,51 @@ TEST(FollowingScenario, EffectiveScenarioRoundTripsExactly) {
   }
 }
 
+const std::string kScripted = kMode + "[drivers]\ntrainer = \"scripted\"\n[drivers.scripted]\n";
+
+TEST(FollowingScenario, ScriptedSettingsAreRangeCheckedAtTheirKeys) {
+  const std::string trace = "time_s = [0, 1]\npedal = [0.2, 0.3]\n";
+  // A zero time constant divided the speed error by zero before it was checked.
+  EXPECT_EQ(error_of(kScripted + trace + "speed_time_constant_s = 0\n"),
+            "f.toml:7:25: drivers.scripted.speed_time_constant_s: must be (0, 60], got 0");
+  EXPECT_EQ(error_of(kScripted + trace + "max_accel_mps2 = -1\n"),
+            "f.toml:7:18: drivers.scripted.max_accel_mps2: must be (0, 10], got -1");
+  EXPECT_EQ(error_of(kScripted + trace + "foot_transfer_s = nan\n"),
+            "f.toml:7:19: drivers.scripted.foot_transfer_s: must be a finite number, got nan");
+  EXPECT_EQ(error_of(kScripted + trace + "tracking_stiffness_Npm = 0\n"),
+            "f.toml:7:26: drivers.scripted.tracking_stiffness_Npm: must be (0, 100000], got 0");
+  EXPECT_EQ(error_of(kScripted + trace + "tracking_damping_Nspm = -5\n"),
+            "f.toml:7:25: drivers.scripted.tracking_damping_Nspm: must be [0, 10000], got -5");
+  EXPECT_EQ(error_of(kScripted + "time_s = [0, 10]\nspeed_mps = [20]\n"),
+            "f.toml:6:13: drivers.scripted.speed_mps: must have as many values as time_s");
+  EXPECT_EQ(error_of(kScripted + "time_s = [0, 10]\nspeed_mps = [20, 25]\npedal = [0.1, 0.2]\n"),
+            "f.toml:7:9: drivers.scripted.pedal: give speed_mps or a pedal trace, not both");
+}
+
+TEST(FollowingScenario, ScriptedSpeedScheduleAndSettingsRoundTrip) {
+  const FollowingScenario s = load_text(kScripted +
+                                        "time_s = [0, 10, 20]\nspeed_mps = [25, 20, 25]\n"
+                                        "speed_time_constant_s = 1.5\nmax_accel_mps2 = 1.2\nfoot_transfer_s = 0.3\n"
+                                        "brake_margin_mps2 = 0.2\ntracking_stiffness_Npm = 15000\n"
+                                        "tracking_damping_Nspm = 200\n");
+  const car::ScriptedDriverParams& p = s.trainer.scripted;
+  ASSERT_EQ(p.kind, car::ScriptedDriverParams::Kind::SpeedSchedule);
+  ASSERT_EQ(p.speed_schedule.size(), 3u);
+  EXPECT_EQ(p.speed_schedule[1].time_s, 10.0);
+  EXPECT_EQ(p.speed_schedule[1].speed_mps, 20.0);
+  EXPECT_EQ(p.speed_time_constant_s, 1.5);
+  EXPECT_EQ(p.max_accel_mps2, 1.2);
+  EXPECT_EQ(p.foot_transfer_s, 0.3);
+  EXPECT_EQ(p.brake_margin_mps2, 0.2);
+  EXPECT_EQ(p.tracking_foot.stiffness_Npm, 15000.0);
+  EXPECT_EQ(p.tracking_foot.damping_Nspm, 200.0);
+  const std::string text = effective_scenario_toml(s);
+  const auto back = std::get<FollowingScenario>(load_scenario_text(text, "effective.toml", "/nonexistent").spec);
+  EXPECT_EQ(effective_scenario_toml(back), text);
+  EXPECT_EQ(back.trainer.scripted.speed_schedule.size(), 3u);
+  EXPECT_EQ(back.trainer.scripted.tracking_foot.stiffness_Npm, 15000.0);
+}
+
 TEST(FollowingScenario, ScriptedTrainerReadsTheShippedTrace) {
   const LoadedScenario l = load_scenario(kScenarios / "following" / "replay.toml");
   const auto& s = std::get<FollowingScenario>(l.spec);

@@ -75,6 +75,20 @@ TEST(TomlReader, OverridesReplaceAndAddValuesAndAreLocatedOnTheCommandLine) {
   EXPECT_EQ(error_of([&] { w.number("rc", 0, closed(0, 1)); }), "<command line>: world.rc: must be [0, 1], got 2");
 }
 
+TEST(TomlReader, TablesAnOverrideCreatesAreLocatedOnTheCommandLine) {
+  // --set weather.rain=true makes a [weather] the file never had: its error must not
+  // blame the file.
+  const Document doc = parse_document("[learner]\ngamma = 0.9\n", "s.toml", {parse_override("weather.rain=true")});
+  Section root = root_section(doc);
+  (void)root.section("learner");
+  EXPECT_EQ(error_of([&] { root.finish(); }), "<command line>: weather: unknown key");
+  Section w = *root_section(doc).section("weather");
+  EXPECT_EQ(error_of([&] { w.fail_here("is not used here"); }), "<command line>: weather: is not used here");
+  const Document from_file = parse_document("[weather]\nrain = 1\n", "s.toml", {parse_override("weather.rain=true")});
+  Section fw = *root_section(from_file).section("weather");
+  EXPECT_EQ(error_of([&] { fw.fail_here("is not used here"); }), "s.toml:1:1: weather: is not used here");
+}
+
 TEST(TomlReader, BadOverrideText) {
   EXPECT_EQ(error_of([] { parse_override("learner.gamma"); }),
             "<command line>: --set: expected key.path=value, got 'learner.gamma'");

@@ -1,1 +1,2 @@
-satsim_add_test(core_test SOURCES rng_test.cpp input_error_test.cpp LIBS satsim_core)
+satsim_add_test(core_test SOURCES rng_test.cpp input_error_test.cpp numerical_error_test.cpp LIBS satsim_core)
+target_sources(core_test PRIVATE stop_request_test.cpp)  # SIGINT / SIGTERM requests (core/stop_request.h)

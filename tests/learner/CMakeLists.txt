@@ -14,4 +14,5 @@ satsim_add_test(learner_test
     tables_test.cpp
     tabular_learner_test.cpp
     types_test.cpp
+    finite_guard_test.cpp
   LIBS satsim_learner)

@@ -21,3 +21,4 @@ target_sources(sweep_test PRIVATE sweep_paper_test.cpp sweep_results_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
+target_sources(runner_test PRIVATE numerical_guard_test.cpp first_failure_test.cpp)

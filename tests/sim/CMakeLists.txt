@@ -15,4 +15,5 @@ satsim_add_test(sim_test
     comfort_test.cpp
     step_log_test.cpp
     car_following_sim_test.cpp
+    finite_check_test.cpp
   LIBS satsim_car)

@@ -228,3 +228,83 @@ TEST(SyntheticDriver, BadParamsAreRejectedBeforeUse) {
 
 }  // namespace
 }  // namespace satsim::car
+
+namespace satsim::car {
+namespace {
+
+std::string scripted_check_error(const ScriptedDriverParams& p) {
+  try {
+    check_scripted_driver_params(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ScriptedDriverParams a_schedule() {
+  ScriptedDriverParams p;
+  p.kind = ScriptedDriverParams::Kind::SpeedSchedule;
+  p.speed_schedule = {{0.0, 20.0}, {10.0, 25.0}};
+  return p;
+}
+
+TEST(ScriptedDriver, NumericSettingsAreCheckedByName) {
+  EXPECT_EQ(scripted_check_error(a_schedule()), "");
+  auto with = [](auto change) {
+    ScriptedDriverParams p = a_schedule();
+    change(p);
+    return scripted_check_error(p);
+  };
+  // tau divides the speed error: 0 would make the wanted acceleration inf or NaN.
+  EXPECT_EQ(with([](auto& p) { p.speed_time_constant_s = 0.0; }), "scripted.speed_time_constant_s is out of range");
+  EXPECT_EQ(with([](auto& p) { p.speed_time_constant_s = std::nan(""); }),
+            "scripted.speed_time_constant_s is out of range");
+  EXPECT_EQ(with([](auto& p) { p.max_accel_mps2 = 0.0; }), "scripted.max_accel_mps2 is out of range");
+  EXPECT_EQ(with([](auto& p) { p.foot_transfer_s = -0.1; }), "scripted.foot_transfer_s is out of range");
+  EXPECT_EQ(with([](auto& p) { p.brake_margin_mps2 = INFINITY; }), "scripted.brake_margin_mps2 is out of range");
+  EXPECT_EQ(with([](auto& p) { p.tracking_foot.stiffness_Npm = 0.0; }),
+            "scripted.tracking_foot.stiffness_Npm is out of range");
+  EXPECT_EQ(with([](auto& p) { p.tracking_foot.damping_Nspm = -1.0; }),
+            "scripted.tracking_foot.damping_Nspm is out of range");
+  EXPECT_EQ(with([](auto& p) { p.speed_schedule[1].speed_mps = 61.0; }), "scripted.speed_schedule.speed_mps is out of range");
+  EXPECT_EQ(with([](auto& p) { p.speed_schedule[1].time_s = 0.0; }),
+            "scripted.speed_schedule (non-empty, finite increasing times) is out of range");
+  // The constructor runs the same check.
+  ScriptedDriverParams zero_tau = a_schedule();
+  zero_tau.speed_time_constant_s = 0.0;
+  EXPECT_THROW(ScriptedDriver(zero_tau, VehicleParams{}, PedalParams{}, kDt), std::invalid_argument);
+}
+
+TEST(ScriptedDriver, PedalTraceValuesAreChecked) {
+  ScriptedDriverParams p;
+  p.pedal_trace = {{0.0, 0.2, 0.0}, {1.0, std::nan(""), 0.0}};
+  EXPECT_EQ(scripted_check_error(p), "scripted.pedal_trace.pedal_position is out of range");
+  p.pedal_trace[1] = {1.0, 0.2, 1.5};
+  EXPECT_EQ(scripted_check_error(p), "scripted.pedal_trace.brake is out of range");
+  p.pedal_trace = {{std::nan(""), 0.2, 0.0}};  // one sample: no neighbour to compare with
+  EXPECT_EQ(scripted_check_error(p), "scripted.pedal_trace (non-empty, finite increasing times) is out of range");
+  EXPECT_EQ(trace_error("nan,0.1\n"), "trace.csv:1:1: time_s: must be finite, got nan");
+}
+
+TEST(FootAdmittance, StiffnessAndDampingRanges) {
+  EXPECT_NO_THROW(check_foot_admittance({20000.0, 250.0}, "foot"));
+  EXPECT_NO_THROW(check_foot_admittance({1e5, 0.0}, "foot"));
+  EXPECT_THROW(check_foot_admittance({0.0, 40.0}, "foot"), std::invalid_argument);
+  EXPECT_THROW(check_foot_admittance({1.1e5, 40.0}, "foot"), std::invalid_argument);
+  EXPECT_THROW(check_foot_admittance({1200.0, 1.1e4}, "foot"), std::invalid_argument);
+  EXPECT_THROW(check_foot_admittance({INFINITY, 40.0}, "foot"), std::invalid_argument);
+  SyntheticDriverParams p;
+  p.foot.resist.stiffness_Npm = -1.0;
+  try {
+    check_synthetic_driver_params(p);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "driver.foot.resist.stiffness_Npm is out of range");
+  }
+  p = SyntheticDriverParams{};
+  p.closing_speed_noise_sd_mps = INFINITY;  // passed ">= 0" before and made the percept NaN
+  EXPECT_THROW(check_synthetic_driver_params(p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace satsim::car

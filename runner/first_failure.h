@@ -1,0 +1,48 @@
+#pragma once
+// The failure a parallel loop reports, made independent of the thread count: the
+// exception of the lowest-numbered job that threw. A job is skipped once a lower-numbered
+// one has failed (its result would be thrown away), while every job below the first
+// failure still runs, so the lowest failing job is always found.
+//
+//   FirstFailure failures;
+//   parallel_for(n, [&](std::size_t i) { failures.run(i, [&] { work(i); }); });
+//   failures.rethrow();
+
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <limits>
+#include <mutex>
+
+namespace satsim::runner {
+
+class FirstFailure {
+ public:
+  template <class Job>
+  void run(std::size_t i, Job&& job) {
+    if (i > lowest_.load(std::memory_order_relaxed)) return;
+    try {
+      job();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (i < lowest_.load(std::memory_order_relaxed)) {
+        lowest_.store(i, std::memory_order_relaxed);
+        error_ = std::current_exception();
+      }
+    }
+  }
+
+  bool failed() const { return error_ != nullptr; }
+
+  // Rethrows the recorded exception, if any. Call after every job has returned.
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::atomic<std::size_t> lowest_{std::numeric_limits<std::size_t>::max()};
+  std::mutex mutex_;
+  std::exception_ptr error_;
+};
+
+}  // namespace satsim::runner
