@@ -14,13 +14,16 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
 struct RunOptions {
-  std::string file;
-  std::string out_dir;                  // default: out/<scenario file stem>
+  std::string file;                     // empty with resume_dir: resume_dir/checkpoint/scenario.toml
+  std::string out_dir;                  // default: out/<scenario file stem>, or resume_dir
   int threads = 0;                      // 0 = all cores
   std::optional<std::uint64_t> seed;    // overrides the scenario's seed
   std::vector<std::string> overrides;   // "key.path=value"
   bool quiet = false;
+  std::string resume_dir;               // continue the interrupted run in this folder (its checkpoint/)
 };
+// Runs a scenario; on SIGINT / SIGTERM saves a checkpoint, says how to continue, and
+// returns 128 + the signal.
 int run_command(const RunOptions& options);
 
 int validate_command(const std::vector<std::string>& files, const std::vector<std::string>& overrides);

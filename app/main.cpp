@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "config/toml_reader.h"
+#include "core/stop_request.h"
 #include "satsim/version.h"
 
 namespace {
@@ -29,13 +30,16 @@ int main(int argc, char** argv) {
   RunOptions run;
   std::string run_policy, run_phase;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario headless and write its outputs");
-  run_cmd->add_option("file", run.file, "Scenario file (TOML)")->required();
+  run_cmd->add_option("file", run.file, "Scenario file (TOML); may be left out with --resume");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: out/<scenario name>)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));
   run_cmd->add_option("--seed", run.seed, "Root seed, overriding the scenario's `seed`");
   run_cmd->add_option("--set", run.overrides, "Override a key: --set learner.gamma=0.99 (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+  run_cmd->add_option("--resume", run.resume_dir,
+                      "Continue the run interrupted into this output folder, from its checkpoint/ (no FILE: the "
+                      "scenario saved there)");
   run_cmd->add_option("--policy", run_policy,
                       "car_following: test this saved table file instead of training (phases.policy)");
   run_cmd->add_option("--phase", run_phase, "car_following: train, test or all (phases.run)")
@@ -128,18 +132,32 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  if (run_cmd->parsed()) {
-    // --policy and --phase are the car-following keys phases.policy and phases.run, so the
-    // effective scenario of the run records them and repeats it when run alone.
-    if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + satsim::config::toml_basic_string(absolute_path(run_policy)));
-    if (!run_phase.empty()) run.overrides.push_back("phases.run=" + run_phase);
-    return run_command(run);
+  auto run_subcommand = [&]() -> int {
+    if (run_cmd->parsed()) {
+      // --policy and --phase are the car-following keys phases.policy and phases.run, so the
+      // effective scenario of the run records them and repeats it when run alone.
+      if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + satsim::config::toml_basic_string(absolute_path(run_policy)));
+      if (!run_phase.empty()) run.overrides.push_back("phases.run=" + run_phase);
+      return run_command(run);
+    }
+    if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
+    if (check_cmd->parsed()) return check_command(check);
+    if (render_cmd->parsed()) return render_command(render);
+    if (paper_cmd->parsed()) return bench_paper_command(paper);
+    if (sweep_cmd->parsed()) return sweep_command(sweep);
+    if (merge_cmd->parsed()) return merge_command(merge);
+    return kExitBadInput;
+  };
+  // SIGINT / SIGTERM stop these cleanly (core/stop_request.h); a stop not reported by the
+  // command itself ends here, with 128 + the signal.
+  if (run_cmd->parsed() || check_cmd->parsed() || sweep_cmd->parsed() || paper_cmd->parsed())
+    satsim::install_stop_handlers();
+  try {
+    return run_subcommand();
+  } catch (const satsim::StopRequested& stop) {
+    std::fprintf(stderr, "satsim: stopped by %s; %s\n", satsim::signal_name(stop.signal).c_str(),
+                 sweep_cmd->parsed() ? "finished runs are kept, the same command continues with the others"
+                                     : "nothing of the interrupted run was written");
+    return satsim::stop_exit_code(stop.signal);
   }
-  if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);
-  if (check_cmd->parsed()) return check_command(check);
-  if (render_cmd->parsed()) return render_command(render);
-  if (paper_cmd->parsed()) return bench_paper_command(paper);
-  if (sweep_cmd->parsed()) return sweep_command(sweep);
-  if (merge_cmd->parsed()) return merge_command(merge);
-  return kExitBadInput;
 }

@@ -9,8 +9,12 @@
 #include "app/commands.h"
 #include "config/scenario.h"
 #include "core/input_error.h"
+#include "core/stop_request.h"
+#include "runner/checkpoint_file.h"
+#include "runner/following_checkpoint.h"
 #include "runner/following_experiment.h"
 #include "runner/following_outputs.h"
+#include "runner/gridworld_checkpoint.h"
 #include "runner/gridworld_experiment.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/gridworld_pictures.h"
@@ -54,10 +58,20 @@ std::function<void(std::size_t, std::size_t)> subject_progress(bool quiet) {
   };
 }
 
-void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir) {
+void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir,
+              const runner::CheckpointFile* resume) {
   runner::ExperimentOptions eo;
   eo.threads = resolve_threads(options.threads);
   eo.progress = progress_line(options.quiet);
+  eo.checkpoint_out = out_dir;
+  eo.checkpoint_every_s = grid.checkpoint_every_s;
+  runner::GridCheckpoint state;
+  if (resume != nullptr) {
+    state = runner::decode_grid_checkpoint(resume->payload, runner::checkpoint_state_path(out_dir).string(),
+                                           grid.algorithms.size(),
+                                           runner::build_worlds(grid).size() * static_cast<std::size_t>(grid.experiment.learners));
+    eo.resume = &state;
+  }
   if (grid.pictures && grid.tables != config::TableOutput::None)
     runner::check_picture_renderer();  // fail now, not after the whole training run
   const auto results = runner::run_grid_experiment(grid, eo);
@@ -72,10 +86,18 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
 }
 
 void run_following(const config::FollowingScenario& s, const RunOptions& options,
-                   const std::filesystem::path& out_dir) {
+                   const std::filesystem::path& out_dir, const runner::CheckpointFile* resume) {
   runner::FollowingOptions fo;
   fo.threads = resolve_threads(options.threads);
   fo.progress = subject_progress(options.quiet);
+  fo.checkpoint_out = out_dir;
+  fo.checkpoint_every_s = s.output.checkpoint_every_s;
+  runner::FollowingCheckpoint state;
+  if (resume != nullptr) {
+    state = runner::decode_following_checkpoint(resume->payload, runner::checkpoint_state_path(out_dir).string(), s,
+                                                out_dir);
+    fo.resume = &state;
+  }
   const runner::FollowingResult r = runner::run_following(s, fo);
   runner::following_outputs(s, r).write_to(out_dir);
   if (r.training)
@@ -103,30 +125,89 @@ void run_following(const config::FollowingScenario& s, const RunOptions& options
   std::printf("wall %.1f s\n", r.wall_seconds);
 }
 
+const char* mode_name(const config::ScenarioSpec& spec) {
+  return std::holds_alternative<config::GridScenario>(spec) ? "gridworld" : "car_following";
+}
+
+// "12 of 120 learners finished, 2 saved mid-way" or "training saved, 5 of 12 subjects finished".
+std::string checkpoint_contents(const config::ScenarioSpec& spec, const std::filesystem::path& out_dir) {
+  const runner::CheckpointFile f =
+      runner::read_checkpoint_for(out_dir, mode_name(spec), runner::scenario_hash(spec));
+  const std::string file = runner::checkpoint_state_path(out_dir).string();
+  if (const auto* grid = std::get_if<config::GridScenario>(&spec)) {
+    const std::size_t learners = runner::build_worlds(*grid).size() * static_cast<std::size_t>(grid->experiment.learners);
+    const auto n = runner::count_learners(runner::decode_grid_checkpoint(f.payload, file, grid->algorithms.size(), learners));
+    return std::to_string(n.finished) + " of " + std::to_string(learners * grid->algorithms.size()) +
+           " learners finished, " + std::to_string(n.in_progress) + " saved mid-way; no output written yet";
+  }
+  const auto& s = std::get<config::FollowingScenario>(spec);
+  const runner::FollowingCheckpoint c = runner::decode_following_checkpoint(f.payload, file, s, out_dir);
+  return runner::describe_following_checkpoint(c, s);
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const bool resuming = !options.resume_dir.empty();
+  fs::path out_dir;
+  std::string file = options.file;
   config::LoadedScenario loaded;
+  std::optional<runner::CheckpointFile> resume;
   try {
-    loaded = config::load_scenario(options.file, parse_overrides(options.overrides, options.seed));
+    if (resuming) {
+      out_dir = options.resume_dir;
+      if (!options.out_dir.empty() && fs::weakly_canonical(options.out_dir) != fs::weakly_canonical(out_dir))
+        throw InputError({"<command line>", 0, 0}, "--out",
+                         "a resumed run writes into the folder it continues: leave --out out or give " +
+                             options.resume_dir);
+      if (file.empty()) {
+        file = runner::checkpoint_scenario_path(out_dir).string();
+        if (!fs::is_regular_file(file))
+          throw InputError({file, 0, 0}, "--resume", "no checkpoint here (was a run interrupted into this folder?)");
+      }
+    } else if (file.empty()) {
+      throw InputError({"<command line>", 0, 0}, "file", "a scenario file (or --resume DIR) is required");
+    }
+    loaded = config::load_scenario(file, parse_overrides(options.overrides, options.seed));
+    if (!resuming)
+      out_dir = options.out_dir.empty() ? fs::path("out") / fs::path(file).stem() : fs::path(options.out_dir);
+    if (resuming) {
+      resume = runner::read_checkpoint_for(out_dir, mode_name(loaded.spec), runner::scenario_hash(loaded.spec));
+      runner::remove_stale_temporaries(out_dir);  // of a killed run: what they held is in no checkpoint
+    }
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
-  const std::filesystem::path out_dir =
-      options.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(options.file).stem()
-                              : std::filesystem::path(options.out_dir);
+  if (!resuming && fs::exists(runner::checkpoint_state_path(out_dir)))
+    std::fprintf(stderr, "satsim run: note: %s holds the checkpoint of an interrupted run; this run replaces it "
+                         "(satsim run --resume %s continues it instead)\n",
+                 runner::checkpoint_dir(out_dir).string().c_str(), out_dir.string().c_str());
   try {
+    const runner::CheckpointFile* from = resume ? &*resume : nullptr;
     if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
-      run_grid(*grid, options, out_dir);
+      run_grid(*grid, options, out_dir, from);
     else
-      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir);
+      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir, from);
+    runner::remove_checkpoint(out_dir);  // the outputs are whole: nothing left to continue
     std::printf("wrote %s\n", out_dir.string().c_str());
+  } catch (const StopRequested& stop) {
+    std::string saved;
+    try {
+      saved = checkpoint_contents(loaded.spec, out_dir);
+    } catch (const std::exception& e) {
+      saved = std::string("the checkpoint could not be read back: ") + e.what();
+    }
+    std::fprintf(stderr, "satsim run: stopped by %s: %s; checkpoint in %s; continue with: satsim run --resume %s\n",
+                 signal_name(stop.signal).c_str(), saved.c_str(), runner::checkpoint_dir(out_dir).string().c_str(),
+                 out_dir.string().c_str());
+    return stop_exit_code(stop.signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "satsim run: %s: %s\n", options.file.c_str(), e.what());
+    std::fprintf(stderr, "satsim run: %s: %s\n", file.c_str(), e.what());
     return kExitFailure;
   }
   return kExitOk;

@@ -410,6 +410,7 @@ void read_output(Section& root, FollowingScenario& s) {
   if (!sec) return;
   s.output.log_rate_hz = sec->number("log_rate_hz", s.output.log_rate_hz, closed(0.0, 10000.0));
   s.output.segment_logs = sec->boolean("segment_logs", s.output.segment_logs);
+  s.output.checkpoint_every_s = sec->number("checkpoint_every_s", s.output.checkpoint_every_s, closed(0.0, 1e9));
   sec->finish();
 }
 
@@ -647,7 +648,9 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                              {"intent_deadband", c.intent_deadband},
                              {"reward", l.reward},
                              {"collision_penalty", l.collision_penalty}}},
-      {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz}, {"segment_logs", s.output.segment_logs}}},
+      {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz},
+                             {"segment_logs", s.output.segment_logs},
+                             {"checkpoint_every_s", s.output.checkpoint_every_s}}},
       {"render", toml::table{{"enabled", s.render.enabled},
                              {"every_s", s.render.every_s},
                              {"width", s.render.width},

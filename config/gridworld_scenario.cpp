@@ -128,6 +128,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
     const std::string t = o->choice("tables", "first", {"none", "first", "all"});
     s.tables = t == "none" ? TableOutput::None : t == "all" ? TableOutput::All : TableOutput::First;
     s.pictures = o->boolean("pictures", s.pictures);
+    s.checkpoint_every_s = o->number("checkpoint_every_s", s.checkpoint_every_s, closed(0.0, 1e9));
     o->finish();
   }
   s.expectations = read_expectations(doc, root);
@@ -186,7 +187,9 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                                              {"hazard", s.rewards.hazard}}},
                      {"learner", learner},
                      {"experiment", experiment},
-                     {"output", toml::table{{"tables", tables}, {"pictures", s.pictures}}}};
+                     {"output", toml::table{{"tables", tables},
+                                            {"pictures", s.pictures},
+                                            {"checkpoint_every_s", s.checkpoint_every_s}}}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;
 }

@@ -2,6 +2,9 @@
 add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experiment.cpp gridworld_outputs.cpp
   wilcoxon.cpp following_metrics.cpp following_segment.cpp following_training.cpp following_experiment.cpp
   following_outputs.cpp)
+# Checkpoints of interrupted runs and --resume (runner/checkpoint_file.h).
+target_sources(satsim_runner PRIVATE checkpoint_file.cpp gridworld_checkpoint.cpp learner_board.cpp
+  following_checkpoint.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld satsim_car Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)
 # Pictures of runs (render/ on OSMesa): gridworld policy and value maps, car-following episodes.

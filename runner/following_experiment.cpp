@@ -6,7 +6,9 @@
 #include <thread>
 
 #include "learner/satisficing_sets.h"
+#include "core/stop_request.h"
 #include "runner/first_failure.h"
+#include "runner/following_checkpoint.h"
 #include "runner/following_segment.h"
 #include "sim/car/sensors.h"
 
@@ -43,7 +45,10 @@ SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverP
     seg.duration_s = s.phases.test_duration_s;
     seg.hold_s = s.learner.test_hold_s;
     seg.label = "subject " + std::to_string(subject.index) + ", " + (haptic ? "haptic" : "passive") + " segment";
-    auto choose = [&](std::int32_t state) { return haptic ? policy[static_cast<std::size_t>(state)] : 0; };
+    auto choose = [&](std::int32_t state) {
+      throw_if_stop_requested();  // at every decision: a stopped subject drives again on resume
+      return haptic ? policy[static_cast<std::size_t>(state)] : 0;
+    };
     SegmentResult r = drive_segment(s, seg, s.output.segment_logs, choose, [](const Decision&) {});
     (haptic ? out.haptic : out.passive) = r.metrics;
     (haptic ? out.haptic_log : out.passive_log) = std::move(r.log_csv);
@@ -59,6 +64,10 @@ std::vector<car::DriverProfile> following_population(const config::FollowingScen
 
 namespace {
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 learner::TableFile load_policy(const config::FollowingScenario& s) {
   learner::TableFile f = learner::load_tables(s.phases.policy_file);
   const bool ok = f.tables.kind() == learner::TableKind::GainLoss && f.tables.num_states() == car::kStateCount &&
@@ -69,76 +78,108 @@ learner::TableFile load_policy(const config::FollowingScenario& s) {
   return f;
 }
 
+// Runs the subjects the checkpointer does not hold yet; each finished one goes to it.
 std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
                                         const std::vector<car::DriverProfile>& population,
-                                        const std::vector<std::int32_t>& policy, const FollowingOptions& options) {
+                                        const std::vector<std::int32_t>& policy, const FollowingOptions& options,
+                                        FollowingCheckpointer& checkpoints, double test_wall_before) {
+  const auto t1 = std::chrono::steady_clock::now();
   const std::size_t n = population.size() - 1;
   std::vector<SubjectResult> results(n);
-  std::atomic<std::size_t> next{0}, done{0};
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (const auto& saved = checkpoints.state().subjects[i])
+      results[i] = *saved;
+    else
+      todo.push_back(i);
+  }
+  std::atomic<std::size_t> next{0}, done{n - todo.size()};
   FirstFailure failures;  // the lowest subject's error, whatever the thread count
   auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      failures.run(i, [&] { results[i] = run_subject(s, population[i + 1], policy); });
+    for (std::size_t k; !stop_requested() && (k = next.fetch_add(1)) < todo.size();) {
+      const std::size_t i = todo[k];
+      failures.run(i, [&] {
+        results[i] = run_subject(s, population[i + 1], policy);
+        checkpoints.subject_done(i, results[i], test_wall_before + seconds_since(t1));
+      });
       done.fetch_add(1);
     }
   };
-  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), n);
+  const std::size_t threads =
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), todo.size()));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   if (options.progress) {
     std::thread main_worker(work);
     std::size_t shown = ~std::size_t{0};
-    while (done.load() < n) {
+    while (done.load() < n && !stop_requested()) {
       if (done.load() != shown) options.progress(shown = done.load(), n);
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     main_worker.join();
-    options.progress(n, n);
+    if (!stop_requested()) options.progress(n, n);
   } else {
     work();
   }
   for (auto& t : pool) t.join();
   failures.rethrow();
+  throw_if_stop_requested();  // a stop between subjects: no subject threw, some never started
   return results;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
-
-FollowingResult run_following(const config::FollowingScenario& s, const FollowingOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+FollowingResult run_phases(const config::FollowingScenario& s, const FollowingOptions& options,
+                           FollowingCheckpointer& checkpoints, std::chrono::steady_clock::time_point t0) {
   FollowingResult out;
   out.population = following_population(s);
   if (!s.phases.policy_file.empty()) {
     learner::TableFile f = load_policy(s);
     out.table_header = f.header;
     out.tables = std::move(f.tables);
+    out.train_wall_seconds = seconds_since(t0);
+  } else if (checkpoints.state().training) {
+    out.training = checkpoints.state().training;
+    out.train_wall_seconds = checkpoints.state().train_wall_seconds;
   } else {
     out.training = train_pedal(s, out.population[0]);
+    out.train_wall_seconds = seconds_since(t0);
+    checkpoints.trained(*out.training, out.train_wall_seconds);
+  }
+  if (out.training) {
     out.tables = out.training->tables;
     out.table_header.algorithm = learner::Algorithm::Satisficing;
     out.table_header.params = s.learner.params;
     out.table_header.seed = out.training->learner_seed;
     out.table_header.epochs_trained = out.training->decisions;
   }
-  out.train_wall_seconds = seconds_since(t0);
   out.policy = test_policy(out.tables, s.learner.params.caution_q);
   if (s.phases.run != config::PhaseSpec::Run::Train) {
     const auto t1 = std::chrono::steady_clock::now();
-    out.subjects = run_subjects(s, out.population, out.policy, options);
+    const double before = checkpoints.state().test_wall_seconds;
+    out.subjects = run_subjects(s, out.population, out.policy, options, checkpoints, before);
     std::vector<double> passive, haptic;
     for (const auto& r : out.subjects) {
       passive.push_back(r.passive.danger_fraction);
       haptic.push_back(r.haptic.danger_fraction);
     }
     out.wilcoxon = wilcoxon_signed_rank(passive, haptic);
-    out.test_wall_seconds = seconds_since(t1);
+    out.test_wall_seconds = before + seconds_since(t1);
   }
-  out.wall_seconds = seconds_since(t0);
+  out.wall_seconds = out.train_wall_seconds + out.test_wall_seconds;
   return out;
+}
+
+}  // namespace
+
+FollowingResult run_following(const config::FollowingScenario& s, const FollowingOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FollowingCheckpointer checkpoints(s, options.checkpoint_out, options.checkpoint_every_s,
+                                    options.resume != nullptr ? *options.resume : FollowingCheckpoint{});
+  try {
+    return run_phases(s, options, checkpoints, t0);
+  } catch (const StopRequested&) {
+    checkpoints.save();
+    throw;
+  }
 }
 
 }  // namespace satsim::runner

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -56,12 +57,21 @@ struct FollowingResult {
   double wall_seconds = 0.0;
 };
 
+struct FollowingCheckpoint;  // runner/following_checkpoint.h
+
 struct FollowingOptions {
   int threads = 1;
   std::function<void(std::size_t, std::size_t)> progress;  // (subjects done, subjects), coordinating thread
+  // Checkpoints (runner/following_checkpoint.h) into checkpoint_out/checkpoint/, at the first
+  // boundary after checkpoint_every_s wall seconds (0: only on a stop); empty: none.
+  std::filesystem::path checkpoint_out;
+  double checkpoint_every_s = 0;
+  const FollowingCheckpoint* resume = nullptr;  // continue from this checkpoint
 };
 
-// Runs the scenario's phases. A policy file (phases.policy) must hold satisficing G/L
+// Runs the scenario's phases. Polls stop_requested() (core/stop_request.h) at every
+// decision and between subjects; on a stop the checkpoint is written (when
+// checkpoint_out is set) and StopRequested is thrown. A policy file (phases.policy) must hold satisficing G/L
 // tables of 81 states and 3 actions (InputError naming the file otherwise).
 FollowingResult run_following(const config::FollowingScenario& s, const FollowingOptions& options);
 

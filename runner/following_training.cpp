@@ -1,5 +1,6 @@
 #include "runner/following_training.h"
 
+#include "core/stop_request.h"
 #include "learner/finite_guard.h"
 #include "learner/satisficing_learner.h"
 #include "runner/following_segment.h"
@@ -30,6 +31,7 @@ TrainingResult train_pedal(const config::FollowingScenario& s, const car::Driver
 
   std::uint64_t epoch = 0;
   auto choose = [&](std::int32_t state) {
+    throw_if_stop_requested();  // at every decision; a stopped training runs again on resume
     ++out.visits[static_cast<std::size_t>(state)];
     return learner.explore(static_cast<learner::StateId>(state), rng);
   };

@@ -9,11 +9,15 @@
 
 #include "core/numerical_error.h"
 #include "core/rng.h"
+#include "core/stop_request.h"
 #include "learner/finite_guard.h"
 #include "learner/normalized_softmax_learner.h"
 #include "learner/q_learner.h"
 #include "learner/satisficing_learner.h"
+#include "runner/checkpoint_file.h"
 #include "runner/first_failure.h"
+#include "runner/gridworld_checkpoint.h"
+#include "runner/learner_board.h"
 #include "runner/statistics.h"
 #include "sim/gridworld/grid_map.h"
 #include "sim/gridworld/random_world.h"
@@ -23,24 +27,39 @@ namespace {
 
 constexpr std::uint64_t kSetSampleEvery = 16;  // a power of two
 
-// Learning and testing of one learner; templated so the step has no virtual call.
+// Where a learner starts: epoch 0 and its own streams.
+LearnerProgress fresh_progress(const config::GridExperimentParams& x, std::uint64_t seed) {
+  LearnerProgress p;
+  p.learn_rng = Rng(derive_named_seed(seed, "learn")).state();
+  p.test_rng = Rng(derive_named_seed(seed, "test")).state();  // test trials never perturb the learning stream
+  const std::size_t points = static_cast<std::size_t>(x.epochs / x.test_every);
+  p.trace.path_length.reserve(points);
+  p.trace.collisions.reserve(points);
+  p.trace.reached.reserve(points);
+  p.trace.exploration_set.reserve(points);
+  return p;
+}
+
+// Learning and testing of one learner from `p` (fresh or resumed) to the end, or to the
+// epoch boundary at which `gate` says the run stops (then false, with p posted);
+// templated so the step has no virtual call.
 template <class Learner>
-LearnerTrace train_and_test(Learner& agent, const grid::GridWorld& world, const config::GridExperimentParams& x,
-                            std::uint64_t seed) {
-  Rng learn_rng(derive_named_seed(seed, "learn"));
-  Rng test_rng(derive_named_seed(seed, "test"));  // test trials never perturb the learning stream
+bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::GridExperimentParams& x,
+                    LearnerProgress& p, EpochGate& gate) {
+  Rng learn_rng, test_rng;
+  learn_rng.set_state(p.learn_rng);
+  test_rng.set_state(p.test_rng);
+  if (p.epochs_done > 0) agent.tables() = p.tables;
   const auto open = world.open_cells();
   const auto num_open = static_cast<std::uint32_t>(open.size());
-  const std::size_t points = static_cast<std::size_t>(x.epochs / x.test_every);
+  LearnerTrace& t = p.trace;
+  std::uint64_t set_sum = p.set_sum, set_steps = p.set_steps;
 
-  LearnerTrace t;
-  t.path_length.reserve(points);
-  t.collisions.reserve(points);
-  t.reached.reserve(points);
-  t.exploration_set.reserve(points);
-  std::uint64_t set_sum = 0, set_steps = 0;
-
-  for (int epoch = 0; epoch < x.epochs; ++epoch) {
+  for (int epoch = p.epochs_done; epoch < x.epochs; ++epoch) {
+    const bool stop = gate.stop_here([&] {
+      return LearnerProgress{epoch, learn_rng.state(), test_rng.state(), set_sum, set_steps, t, agent.tables()};
+    });
+    if (stop) return false;
     agent.begin_epoch(static_cast<std::uint64_t>(epoch));
     std::uint32_t s = open[learn_rng.below(num_open)];
     for (int step = 0;; ++step) {
@@ -84,15 +103,31 @@ LearnerTrace train_and_test(Learner& agent, const grid::GridWorld& world, const 
     t.exploration_set.push_back(set_steps > 0 ? static_cast<double>(set_sum) / static_cast<double>(set_steps) : 0.0);
     set_sum = set_steps = 0;
   }
-  return t;
+  p.epochs_done = x.epochs;
+  return true;
 }
 
 template <class Learner>
-LearnerTrace run_with(Learner agent, const grid::GridWorld& world, const config::GridScenario& s,
-                      std::uint64_t seed, learner::Tables* tables_out) {
-  LearnerTrace t = train_and_test(agent, world, s.experiment, seed);
-  if (tables_out != nullptr) *tables_out = agent.tables();
-  return t;
+bool run_with(Learner agent, const grid::GridWorld& world, const config::GridScenario& s, LearnerProgress& p,
+              EpochGate& gate, bool keep_tables) {
+  const bool finished = train_and_test(agent, world, s.experiment, p, gate);
+  if (finished) p.tables = keep_tables ? agent.tables() : learner::Tables{};
+  return finished;
+}
+
+// Runs (or continues) one learner; true when it finished, false when it stopped.
+bool run_learner_from(learner::Algorithm algorithm, const grid::GridWorld& world, const config::GridScenario& s,
+                      LearnerProgress& p, EpochGate& gate, bool keep_tables) {
+  const std::uint32_t states = world.num_states(), actions = grid::kNumActions;
+  using learner::Algorithm;
+  switch (algorithm) {
+    case Algorithm::Satisficing:
+      return run_with(learner::SatisficingLearner(states, actions, s.learner), world, s, p, gate, keep_tables);
+    case Algorithm::NormalizedSoftmax:
+      return run_with(learner::NormalizedSoftmaxLearner(states, actions, s.learner), world, s, p, gate, keep_tables);
+    default:
+      return run_with(learner::QLearner(states, actions, s.learner, algorithm), world, s, p, gate, keep_tables);
+  }
 }
 
 std::vector<CurvePoint> make_curve(const std::vector<const LearnerTrace*>& traces, int test_every) {
@@ -139,35 +174,45 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
   return st;
 }
 
-// Runs job(i) for i in [0, n) on `threads` threads; calls progress from this thread.
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
-                  const std::function<void(std::size_t, std::size_t)>& progress) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex m;
-  std::condition_variable cv;
+// Trains the learners of one algorithm whose slots are not Finished on `threads` worker
+// threads, while this thread reports progress and writes periodic checkpoints. Returns
+// when all are finished, or when a stop was requested and every worker has posted where
+// it stopped. `job(i, gate)` runs learner i.
+void train_learners(std::vector<LearnerSlot>& slots, int threads,
+                    const std::function<void(std::size_t, EpochGate&, LearnerBoard&)>& job,
+                    const std::function<void(std::size_t)>& progress, const std::function<void(LearnerBoard&)>& checkpoint,
+                    double checkpoint_every_s) {
+  const std::size_t n = slots.size();
+  LearnerBoard board(slots);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (slots[i].status != LearnerSlot::Status::Finished) todo.push_back(i);
+  std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      job(i);
-      done.fetch_add(1);
-      cv.notify_one();
+    for (std::size_t k; !stop_requested() && (k = next.fetch_add(1)) < todo.size();) {
+      EpochGate gate(board, todo[k]);
+      job(todo[k], gate, board);
     }
+    board.worker_exited();
   };
-  // One worker does the work on this thread; more get a pool while this thread only
-  // reports progress (a condition variable wait costs nothing next to a learner).
+  // Workers always run on their own threads, so this one can keep the checkpoint clock
+  // without the learners ever reading a clock.
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), todo.size()));
   std::vector<std::thread> pool;
-  const int workers = std::min(threads, static_cast<int>(n));
-  if (workers <= 1) {
-    worker();
-  } else {
-    for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
-    std::unique_lock lock(m);
-    while (done.load() < n) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      if (progress) progress(done.load(), n);
+  for (std::size_t t = 0; t < workers; ++t) pool.emplace_back(worker);
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  for (bool all_exited = false; !all_exited;) {
+    all_exited = board.wait(std::chrono::milliseconds(200), workers);
+    if (progress) progress(board.finished());
+    // Also once the last learner has finished, when due: the end of an algorithm is saved.
+    const auto now = std::chrono::steady_clock::now();
+    if (checkpoint && checkpoint_every_s > 0 && !stop_requested() &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= checkpoint_every_s) {
+      checkpoint(board);
+      last_checkpoint = std::chrono::steady_clock::now();
     }
   }
   for (auto& th : pool) th.join();
-  if (progress) progress(n, n);
 }
 
 }  // namespace
@@ -179,16 +224,11 @@ std::uint64_t learner_seed(std::uint64_t root_seed, int world, int learner_index
 
 LearnerTrace run_learner(learner::Algorithm algorithm, const grid::GridWorld& world,
                          const config::GridScenario& s, std::uint64_t seed, learner::Tables* tables_out) {
-  const std::uint32_t states = world.num_states(), actions = grid::kNumActions;
-  using learner::Algorithm;
-  switch (algorithm) {
-    case Algorithm::Satisficing:
-      return run_with(learner::SatisficingLearner(states, actions, s.learner), world, s, seed, tables_out);
-    case Algorithm::NormalizedSoftmax:
-      return run_with(learner::NormalizedSoftmaxLearner(states, actions, s.learner), world, s, seed, tables_out);
-    default:
-      return run_with(learner::QLearner(states, actions, s.learner, algorithm), world, s, seed, tables_out);
-  }
+  LearnerProgress p = fresh_progress(s.experiment, seed);
+  EpochGate no_board;
+  run_learner_from(algorithm, world, s, p, no_board, tables_out != nullptr);
+  if (tables_out != nullptr) *tables_out = std::move(p.tables);
+  return std::move(p.trace);
 }
 
 std::vector<grid::GridWorld> build_worlds(const config::GridScenario& s) {
@@ -208,34 +248,79 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
   const std::vector<grid::GridWorld> worlds = build_worlds(s);
   const auto per_world = static_cast<std::size_t>(s.experiment.learners);
   const std::size_t total = worlds.size() * per_world;
+  GridCheckpoint state = options.resume != nullptr ? *options.resume : GridCheckpoint{};
+  const bool checkpoints = !options.checkpoint_out.empty();
+  const std::string effective = checkpoints ? config::effective_scenario_toml(config::ScenarioSpec(s)) : "";
+  const std::uint64_t hash = checkpoints ? scenario_hash(config::ScenarioSpec(s)) : 0;
+  bool scenario_written = false;
+  auto save = [&] {
+    write_checkpoint(options.checkpoint_out, {"gridworld", hash, "", encode_grid_checkpoint(state)},
+                     scenario_written ? "" : effective);
+    scenario_written = true;
+  };
   std::vector<AlgorithmResult> results;
 
   for (std::size_t ai = 0; ai < s.algorithms.size(); ++ai) {
     const auto start = std::chrono::steady_clock::now();
     AlgorithmResult res;
     res.algorithm = s.algorithms[ai];
-    std::vector<LearnerTrace> traces(total);
+    if (state.algorithms.size() <= ai) state.algorithms.push_back({0.0, std::vector<LearnerSlot>(total)});
+    GridCheckpoint::Algorithm& current = state.algorithms[ai];
+    const double wall_before = current.wall_seconds;
+    auto elapsed = [&] {
+      return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     const bool keep_all = s.tables == config::TableOutput::All;
-    std::vector<learner::Tables> tables(keep_all ? total : (s.tables == config::TableOutput::First ? 1 : 0));
+    const bool keep_first = s.tables == config::TableOutput::First;
     FirstFailure failures;  // the lowest-numbered learner's error, whatever the thread count
-    auto job = [&](std::size_t i) {
+    auto job = [&](std::size_t i, EpochGate& gate, LearnerBoard& board) {
       const int w = static_cast<int>(i / per_world), k = static_cast<int>(i % per_world);
-      learner::Tables* out = keep_all ? &tables[i] : (i == 0 && !tables.empty() ? &tables[0] : nullptr);
+      LearnerSlot& slot = current.learners[i];  // this worker's alone until it posts or finishes
+      LearnerProgress p = slot.status == LearnerSlot::Status::InProgress ? slot.progress
+                                                                         : fresh_progress(s.experiment, learner_seed(s.seed, w, k));
+      bool finished = false;
       failures.run(i, [&] {
         try {
-          traces[i] = run_learner(res.algorithm, worlds[static_cast<std::size_t>(w)], s, learner_seed(s.seed, w, k), out);
+          finished = run_learner_from(res.algorithm, worlds[static_cast<std::size_t>(w)], s, p, gate,
+                                      keep_all || (keep_first && i == 0));
         } catch (const NumericalError& e) {
           throw e.within(std::string(learner::algorithm_name(res.algorithm)) + ", world " + std::to_string(w) +
                          ", learner " + std::to_string(k));
         }
       });
+      if (finished)
+        board.finish(i, std::move(p));
+      else
+        board.leave(i);
     };
-    auto progress = [&](std::size_t done, std::size_t n) {
-      if (options.progress) options.progress(ai * n + done, s.algorithms.size() * n);
+    auto progress = [&](std::size_t done) {
+      if (options.progress) options.progress(ai * total + done, s.algorithms.size() * total);
     };
-    parallel_for(total, options.threads, job, progress);
+    auto checkpoint = [&](LearnerBoard& board) {
+      board.snapshot([&](const std::vector<LearnerSlot>&) {
+        current.wall_seconds = elapsed();
+        save();
+      });
+    };
+    train_learners(current.learners, options.threads, job, progress, checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr,
+                   options.checkpoint_every_s);
     failures.rethrow();
+    if (stop_requested()) {
+      bool all_finished = true;
+      for (const auto& slot : current.learners) all_finished &= slot.status == LearnerSlot::Status::Finished;
+      if (!all_finished || ai + 1 < s.algorithms.size()) {
+        current.wall_seconds = elapsed();
+        if (checkpoints) save();
+        throw StopRequested{stop_signal()};
+      }
+    }
 
+    std::vector<LearnerTrace> traces(total);
+    std::vector<learner::Tables> tables;
+    for (std::size_t i = 0; i < total; ++i) {
+      traces[i] = current.learners[i].progress.trace;
+      if (keep_all || (keep_first && i == 0)) tables.push_back(current.learners[i].progress.tables);
+    }
     std::vector<const LearnerTrace*> all;
     for (const auto& t : traces) {
       all.push_back(&t);
@@ -270,7 +355,8 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
     }
     res.convergence_epoch_mean = res.worlds_converged > 0 ? conv_sum / res.worlds_converged : -1.0;
     res.tables = std::move(tables);
-    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    res.wall_seconds = elapsed();
+    current.wall_seconds = res.wall_seconds;
     results.push_back(std::move(res));
   }
   return results;

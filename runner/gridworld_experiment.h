@@ -9,6 +9,7 @@
 // and results are reduced in index order, so any thread count gives the same bytes.
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -69,16 +70,26 @@ struct AlgorithmResult {
   std::vector<learner::Tables> tables;  // per scenario.tables: none, learner 0 of world 0, or all
 };
 
+struct GridCheckpoint;  // runner/gridworld_checkpoint.h
+
 struct ExperimentOptions {
   int threads = 1;
   // Called from the coordinating thread with (learners finished, learners in all).
   std::function<void(std::size_t, std::size_t)> progress;
+  // Checkpoints (runner/gridworld_checkpoint.h) into checkpoint_out/checkpoint/ at most every
+  // checkpoint_every_s wall seconds (0: only on a stop); empty: none.
+  std::filesystem::path checkpoint_out;
+  double checkpoint_every_s = 0;
+  const GridCheckpoint* resume = nullptr;  // continue from this checkpoint
 };
 
 // Builds the worlds of a scenario: the map, or `worlds` random worlds seeded from the root seed.
 std::vector<grid::GridWorld> build_worlds(const config::GridScenario& scenario);
 
-// Runs every algorithm of the scenario.
+// Runs every algorithm of the scenario. Polls stop_requested() (core/stop_request.h) at
+// every learning epoch of every learner: on a stop, every worker saves where it is, the
+// checkpoint is written (when checkpoint_out is set) and StopRequested is thrown.
+// Resumed or not, stopped or not, the results are the same bytes.
 std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& scenario,
                                                  const ExperimentOptions& options);
 

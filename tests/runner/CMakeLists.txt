@@ -22,3 +22,10 @@ add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
 target_sources(runner_test PRIVATE numerical_guard_test.cpp first_failure_test.cpp)
+# Checkpoints and --resume (runner/checkpoint_file.h): file format, both modes stopped and resumed in process.
+satsim_add_test(checkpoint_test SOURCES checkpoint_file_test.cpp gridworld_checkpoint_test.cpp
+  following_checkpoint_test.cpp LIBS satsim_runner nlohmann_json::nlohmann_json)
+# `satsim run` stopped by SIGTERM and SIGKILL as a child process, then --resume (tests/runner/resume_cli_test.cpp).
+satsim_add_test(resume_cli_test SOURCES resume_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(resume_cli_test PRIVATE SATSIM_EXE="$<TARGET_FILE:satsim>")
+add_dependencies(resume_cli_test satsim)

@@ -1,0 +1,68 @@
+#include "runner/learner_board.h"
+
+namespace satsim::runner {
+
+LearnerBoard::LearnerBoard(std::vector<LearnerSlot>& slots)
+    : slots_(slots), posted_(slots.size(), 0), running_(slots.size(), 0) {
+  for (const auto& slot : slots) finished_ += slot.status == LearnerSlot::Status::Finished ? 1 : 0;
+}
+
+std::uint32_t LearnerBoard::start(std::size_t i) {
+  std::lock_guard lock(mutex_);
+  running_[i] = 1;
+  // Nothing to post for the current generation: the slot (NotStarted, or as resumed) is
+  // already a valid place to continue.
+  posted_[i] = generation();
+  return posted_[i];
+}
+
+void LearnerBoard::post(std::size_t i, LearnerProgress progress, std::uint32_t g) {
+  {
+    std::lock_guard lock(mutex_);
+    slots_[i].status = LearnerSlot::Status::InProgress;
+    slots_[i].progress = std::move(progress);
+    posted_[i] = g;
+  }
+  cv_.notify_all();
+}
+
+void LearnerBoard::finish(std::size_t i, LearnerProgress progress) {
+  {
+    std::lock_guard lock(mutex_);
+    slots_[i].status = LearnerSlot::Status::Finished;
+    slots_[i].progress = std::move(progress);
+    running_[i] = 0;
+    ++finished_;
+  }
+  cv_.notify_all();
+}
+
+void LearnerBoard::leave(std::size_t i) {
+  {
+    std::lock_guard lock(mutex_);
+    running_[i] = 0;
+  }
+  cv_.notify_all();
+}
+
+void LearnerBoard::worker_exited() {
+  {
+    std::lock_guard lock(mutex_);
+    ++exited_;
+  }
+  cv_.notify_all();
+}
+
+bool LearnerBoard::wait(std::chrono::milliseconds timeout, std::size_t workers) {
+  std::unique_lock lock(mutex_);
+  const std::size_t seen = finished_;
+  cv_.wait_for(lock, timeout, [&] { return exited_ == workers || finished_ != seen; });
+  return exited_ == workers;
+}
+
+std::size_t LearnerBoard::finished() const {
+  std::lock_guard lock(mutex_);
+  return finished_;
+}
+
+}  // namespace satsim::runner
