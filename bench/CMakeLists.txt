@@ -23,3 +23,7 @@ target_compile_definitions(gridworld_bench PRIVATE SATSIM_SOURCE_DIR="${PROJECT_
 # optimal_policy: value-iteration reference of a map's reward-optimal policy (owner: runner).
 add_executable(optimal_policy optimal_policy.cpp)
 target_link_libraries(optimal_policy PRIVATE satsim_gridworld satsim_warnings)
+
+# checkpoint_bench: size and write time of a gridworld checkpoint at its largest (owner: resume).
+add_executable(checkpoint_bench checkpoint_bench.cpp)
+target_link_libraries(checkpoint_bench PRIVATE satsim_runner satsim_warnings)

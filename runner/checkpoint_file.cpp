@@ -33,7 +33,9 @@ std::filesystem::path checkpoint_scenario_path(const std::filesystem::path& out_
 }
 
 void ByteWriter::u64(std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xFFu));
+  char b[8];
+  for (int i = 0; i < 8; ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xFFu);
+  bytes_.append(b, 8);
 }
 void ByteWriter::f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
 void ByteWriter::text(std::string_view v) {
@@ -42,7 +44,11 @@ void ByteWriter::text(std::string_view v) {
 }
 void ByteWriter::f64s(std::span<const double> v) {
   u64(v.size());
-  for (double x : v) f64(x);
+  if constexpr (std::endian::native == std::endian::little) {  // the bytes are already the file's
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  } else {
+    for (double x : v) f64(x);
+  }
 }
 void ByteWriter::u64s(std::span<const std::uint64_t> v) {
   u64(v.size());
@@ -81,7 +87,12 @@ std::string ByteReader::text() {
 }
 std::vector<double> ByteReader::f64s() {
   std::vector<double> v(count(8));
-  for (double& x : v) x = f64();
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(double));
+    pos_ += v.size() * sizeof(double);
+  } else {
+    for (double& x : v) x = f64();
+  }
   return v;
 }
 std::vector<std::uint64_t> ByteReader::u64s() {

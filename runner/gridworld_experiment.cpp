@@ -62,12 +62,15 @@ bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::
     if (stop) return false;
     agent.begin_epoch(static_cast<std::uint64_t>(epoch));
     std::uint32_t s = open[learn_rng.below(num_open)];
+    auto where = [&] { return "epoch " + std::to_string(epoch); };
+    learner::DeferredFiniteCheck finite;  // the previous update's entries, after this explore
     for (int step = 0;; ++step) {
       if (step == x.learning_step_cap) {
         ++t.capped_epochs;
         break;
       }
       const auto a = agent.explore(s, learn_rng);
+      finite.check(agent.tables(), where);
       // The exploration set is measured on every 16th learning step, a systematic
       // sample: computing it costs as much as a softmax step itself.
       if ((t.env_steps & (kSetSampleEvery - 1)) == 0) {
@@ -76,11 +79,15 @@ bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::
       }
       const grid::GridStep r = world.step(s, a, learn_rng);
       agent.update(s, a, r.reward, r.next, r.terminal, learn_rng);
-      learner::check_finite_update(agent.tables(), s, a, [&] { return "epoch " + std::to_string(epoch); });
+      if (r.next == s)  // the next explore reads this row: check it first
+        learner::check_finite_update(agent.tables(), s, a, where);
+      else
+        finite.arm(s, a);
       ++t.env_steps;
       if (r.terminal) break;
       s = r.next;
     }
+    finite.check(agent.tables(), where);
     if ((epoch + 1) % x.test_every != 0) continue;
 
     std::uint32_t ts = world.start_state();
@@ -253,11 +260,12 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
   const std::string effective = checkpoints ? config::effective_scenario_toml(config::ScenarioSpec(s)) : "";
   const std::uint64_t hash = checkpoints ? scenario_hash(config::ScenarioSpec(s)) : 0;
   bool scenario_written = false;
-  auto save = [&] {
-    write_checkpoint(options.checkpoint_out, {"gridworld", hash, "", encode_grid_checkpoint(state)},
+  auto save_payload = [&](std::string payload) {
+    write_checkpoint(options.checkpoint_out, {"gridworld", hash, "", std::move(payload)},
                      scenario_written ? "" : effective);
     scenario_written = true;
   };
+  auto save = [&] { save_payload(encode_grid_checkpoint(state)); };
   std::vector<AlgorithmResult> results;
 
   for (std::size_t ai = 0; ai < s.algorithms.size(); ++ai) {
@@ -297,10 +305,12 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
       if (options.progress) options.progress(ai * total + done, s.algorithms.size() * total);
     };
     auto checkpoint = [&](LearnerBoard& board) {
-      board.snapshot([&](const std::vector<LearnerSlot>&) {
+      std::string payload;
+      board.snapshot([&](const std::vector<LearnerSlot>&) {  // encoded under the board's lock,
         current.wall_seconds = elapsed();
-        save();
+        payload = encode_grid_checkpoint(state);
       });
+      save_payload(std::move(payload));  // written outside it: workers never wait for the disk
     };
     train_learners(current.learners, options.threads, job, progress, checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr,
                    options.checkpoint_every_s);
