@@ -231,3 +231,25 @@ INSTANTIATE_TEST_SUITE_P(Modes, ResumeCli, testing::Values(gridworld(), car_foll
                          [](const testing::TestParamInfo<Mode>& info) { return info.param.name; });
 
 }  // namespace
+
+namespace {
+
+TEST(ResumeCliInput, NoCheckpointNoFileAndAnotherOutFolderAreBadInput) {
+  fs::create_directories(kWork / "empty");
+  const fs::path log = kWork / "input.log";
+  int status = run({"run", "--resume", (kWork / "empty").string()}, log);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(read_all(log), (kWork / "empty/checkpoint/scenario.toml").string() +
+                               ": --resume: no checkpoint here (was a run interrupted into this folder?)\n");
+  status = run({"run", "--quiet"}, log);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(read_all(log), "<command line>: file: a scenario file (or --resume DIR) is required\n");
+  status = run({"run", "--resume", (kWork / "empty").string(), "--out", (kWork / "elsewhere").string()}, log);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(read_all(log), "<command line>: --out: a resumed run writes into the folder it continues: leave --out out "
+                           "or give " + (kWork / "empty").string() + "\n");
+  EXPECT_FALSE(fs::exists(kWork / "elsewhere"));
+}
+
+}  // namespace
