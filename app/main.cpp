@@ -1,6 +1,7 @@
 // satsim: the one command-line tool. Subcommands live in their own files; this file
 // only wires flags to them (CLI11 is slow to compile, so it stays in one .cpp).
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -19,6 +20,16 @@ std::string absolute_path(const std::string& p) {
   return std::filesystem::absolute(std::filesystem::path(p)).lexically_normal().string();
 }
 
+// A seed from the command line: digits only, within 64 bits (the loader then checks its range).
+std::optional<std::uint64_t> parse_seed(const std::string& text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || text.front() == '-' || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw satsim::InputError({"<command line>", 0, 0}, "--seed",
+                             "must be a non-negative integer, got " + satsim::config::toml_basic_string(text));
+  return v;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -34,7 +45,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: out/<scenario name>)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));
-  run_cmd->add_option("--seed", run.seed, "Root seed, overriding the scenario's `seed`");
+  std::string run_seed;  // parsed below: CLI11 would read "-3" as 2^64 - 3
+  run_cmd->add_option("--seed", run_seed, "Root seed, overriding the scenario's `seed`");
   run_cmd->add_option("--set", run.overrides, "Override a key: --set learner.gamma=0.99 (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
   run_cmd->add_option("--resume", run.resume_dir,
@@ -138,6 +150,14 @@ int main(int argc, char** argv) {
       // effective scenario of the run records them and repeats it when run alone.
       if (!run_policy.empty()) run.overrides.push_back("phases.policy=" + satsim::config::toml_basic_string(absolute_path(run_policy)));
       if (!run_phase.empty()) run.overrides.push_back("phases.run=" + run_phase);
+      if (!run_seed.empty()) {
+        try {
+          run.seed = parse_seed(run_seed);
+        } catch (const satsim::InputError& e) {
+          std::fprintf(stderr, "%s\n", e.what());
+          return kExitBadInput;
+        }
+      }
       return run_command(run);
     }
     if (validate_cmd->parsed()) return validate_command(validate_files, validate_overrides);

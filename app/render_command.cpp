@@ -16,12 +16,6 @@
 namespace satsim::app {
 namespace {
 
-render::CameraKind camera_kind(const std::string& name) {
-  if (name == "side") return render::CameraKind::side;
-  if (name == "top") return render::CameraKind::top;
-  return render::CameraKind::chase;
-}
-
 // A log the renderer can draw: at least one step, times never decreasing.
 std::vector<car::StepRecord> read_log(const std::string& file) {
   std::vector<car::StepRecord> records = car::read_step_csv(file);
@@ -53,9 +47,14 @@ int render_command(const RenderOptions& options) {
     return kExitBadInput;
   }
 
+  const auto camera = render::camera_kind(options.camera);
+  if (!camera) {  // main.cpp checks the flag too; this keeps the function safe on its own
+    std::fprintf(stderr, "<command line>: --camera: must be chase, side or top, got '%s'\n", options.camera.c_str());
+    return kExitBadInput;
+  }
   render::EpisodeRenderOptions episode;
   episode.snapshot_every_s = options.every_s;
-  episode.scene.camera = camera_kind(options.camera);
+  episode.scene.camera = *camera;
   episode.scene.width_px = options.width_px;
   episode.scene.height_px = options.height_px;
   try {

@@ -30,7 +30,7 @@ void read_world(Section& world, GridScenario& s, const std::filesystem::path& ba
     try {
       (void)grid::parse_map(s.map_text, "map_text");
     } catch (const InputError& e) {
-      world.fail("map_text", e.what());
+      world.fail_in_text("map_text", e.where().line, e.where().column, e.detail());
     }
   } else {
     Section r = *world.section("random");

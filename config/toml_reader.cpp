@@ -1,5 +1,6 @@
 #include "config/toml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -8,21 +9,6 @@ namespace satsim::config {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
-
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
-  }
-}
 
 std::string format_number(double v) {
   std::ostringstream ss;
@@ -53,6 +39,21 @@ toml::table parse_override_value(const Override& o) {
 }
 
 }  // namespace
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
 
 std::string toml_basic_string(std::string_view text) {
   std::string out = "\"";
@@ -151,6 +152,31 @@ InputLocation Section::location_of(std::string_view key) const {
 
 void Section::fail(std::string_view key, const std::string& message) const {
   throw InputError(location_of(key), key_path(key), message);
+}
+
+void Section::fail_in_text(std::string_view key, int text_line, int text_column, const std::string& message) const {
+  const toml::node* n = table_->get(key);
+  const auto text = n != nullptr ? n->value_exact<std::string>() : std::nullopt;
+  const InputLocation at = location_of(key);
+  if (text && at.line > 0 && text_line > 0) {
+    // A multi-line string spans end - begin newlines of the file: the value's own, plus
+    // one when a newline right after the opening quotes was trimmed (TOML). Anything
+    // else (escaped newlines, "\n" escapes) breaks the line-for-line mapping.
+    const auto& src = n->source();
+    const auto value_newlines = static_cast<long>(std::count(text->begin(), text->end(), '\n'));
+    const long trimmed = static_cast<long>(src.end.line) - static_cast<long>(src.begin.line) - value_newlines;
+    if (src.end.line > src.begin.line && (trimmed == 0 || trimmed == 1)) {
+      const int line = at.line + static_cast<int>(trimmed) + text_line - 1;
+      int column = text_column;
+      if (column > 0 && text_line == 1 && trimmed == 0) column += at.column + 2;  // after the three quotes
+      throw InputError({at.file, line, column}, key_path(key), message);
+    }
+  }
+  const std::string place = text_line <= 0 || !text || text->empty() ? std::string()
+                            : "line " + std::to_string(text_line) +
+                                  (text_column > 0 ? ", column " + std::to_string(text_column) : std::string()) +
+                                  " of the text: ";
+  throw InputError(at, key_path(key), place + message);
 }
 
 void Section::fail_here(const std::string& message) const {

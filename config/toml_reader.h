@@ -32,6 +32,10 @@ struct Override {
 // escaped. For writing values into TOML text (overrides, plan files).
 std::string toml_basic_string(std::string_view text);
 
+// What a value is, for messages: "a table", "an array", "a string", "an integer",
+// "a float", "a boolean", "a date", "a time", "a date-time".
+std::string type_name(const toml::node& n);
+
 // Splits "a.b=value" (throws InputError for text without '=' or an empty key).
 Override parse_override(std::string_view text);
 
@@ -88,6 +92,12 @@ class Section {
   // Errors located at a key's value (or at this table when the key is absent).
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   [[noreturn]] void fail_here(const std::string& message) const;
+  // An error at line `text_line`, column `text_column` (1-based; 0: the whole line) of
+  // the string value of `key` (an inline map): located at that place in the file when
+  // the value is a multi-line string whose lines are the file's, else at the value,
+  // with the place in the message.
+  [[noreturn]] void fail_in_text(std::string_view key, int text_line, int text_column,
+                                 const std::string& message) const;
 
   std::string key_path(std::string_view key) const;
 

@@ -133,6 +133,13 @@ void draw_post_labels(Renderer& r, const car::StepRecord& rec, const SceneOption
 
 }  // namespace
 
+std::optional<CameraKind> camera_kind(std::string_view name) {
+  if (name == "chase") return CameraKind::chase;
+  if (name == "side") return CameraKind::side;
+  if (name == "top") return CameraKind::top;
+  return std::nullopt;
+}
+
 Vec3 ego_center_m(const car::StepRecord&, const SceneOptions& opt) {
   return body_center({0.0f, f(opt.ego_length_m), f(opt.car_width_m)});
 }

@@ -6,6 +6,9 @@
 // origin at the ego car's front bumper (ego_position_m); floats stay precise however
 // far the cars have driven.
 
+#include <optional>
+#include <string_view>
+
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/renderer.h"
@@ -14,6 +17,10 @@
 namespace satsim::render {
 
 enum class CameraKind { chase, side, top };
+
+// The camera of a name as scenarios and `satsim render --camera` write it ("chase",
+// "side", "top"); nullopt for any other text.
+std::optional<CameraKind> camera_kind(std::string_view name);
 
 struct SceneOptions {
   int width_px = 640;

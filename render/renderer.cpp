@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -307,10 +309,25 @@ void set_overlay_attributes() {
                         reinterpret_cast<void*>(offsetof(OverlayVertex, color)));
 }
 
+// Mesa's OSMesa picks its gallium driver from GALLIUM_DRIVER and crashes inside
+// OSMesaCreateContextAttribs on one it cannot load (an unknown name, or zink without a
+// Vulkan device), so the name is checked first. These two are the software rasterisers
+// libOSMesa is built with; both give OpenGL 3.3 core.
+void check_gallium_driver() {
+  const char* driver = std::getenv("GALLIUM_DRIVER");
+  if (driver == nullptr || *driver == '\0') return;
+  const std::string name = driver;
+  if (name != "llvmpipe" && name != "softpipe")
+    throw std::runtime_error("GALLIUM_DRIVER=" + name +
+                             " is not a driver OSMesa can render with here (llvmpipe or softpipe); unset it or set one "
+                             "of those");
+}
+
 }  // namespace
 
 Renderer::Renderer(int width_px, int height_px) : impl_(std::make_unique<Impl>()) {
   check_size(width_px, height_px);
+  check_gallium_driver();
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,

@@ -28,7 +28,8 @@ struct Box {
 class Renderer {
  public:
   // Creates the OSMesa context and a width_px x height_px RGBA framebuffer with depth.
-  // Throws std::runtime_error if OSMesa cannot give a 3.3 core context or sizes are out of range.
+  // Throws std::runtime_error if OSMesa cannot give a 3.3 core context, sizes are out of range,
+  // or GALLIUM_DRIVER names a driver other than llvmpipe or softpipe (Mesa would crash on it).
   Renderer(int width_px, int height_px);
   ~Renderer();
   Renderer(const Renderer&) = delete;

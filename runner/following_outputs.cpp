@@ -203,19 +203,13 @@ std::string policy_txt(const config::FollowingScenario& s, const FollowingResult
 
 namespace {
 
-render::CameraKind camera_kind(const std::string& name) {
-  if (name == "side") return render::CameraKind::side;
-  if (name == "top") return render::CameraKind::top;
-  return render::CameraKind::chase;
-}
-
 // pictures/subject_NN_<condition>/: snapshots and one filmstrip for the whole segment,
 // drawn from the segment's log as written (so `satsim render` on the log draws the same).
 void add_segment_pictures(OutputSet& out, const config::FollowingScenario& s, const FollowingResult& r) {
   render::EpisodeRenderOptions options;
   options.scene.width_px = s.render.width;
   options.scene.height_px = s.render.height;
-  options.scene.camera = camera_kind(s.render.camera);
+  options.scene.camera = render::camera_kind(s.render.camera).value();  // the loader checked the name
   options.scene.danger_headway_s = s.danger_headway_s;
   options.snapshot_every_s = s.render.every_s;
   options.min_event_gap_s = std::max(1.0, s.render.every_s / 2);  // a busy policy would otherwise snap every second

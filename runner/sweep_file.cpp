@@ -30,18 +30,6 @@ struct Reader {
   }
 };
 
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
-  }
-}
-
 // Shortest text that reads back to `v`, kept a TOML float (1 -> "1.0").
 std::string float_text(double v) {
   char buf[32];
@@ -65,7 +53,7 @@ std::string value_text(const Reader& rd, const toml::node& n, const std::string&
     for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + value_text(rd, *a->get(i), key);
     return out + "]";
   }
-  rd.fail(n, key, "a value must be a string, number, boolean or array, got " + type_name(n));
+  rd.fail(n, key, "a value must be a string, number, boolean or array, got " + config::type_name(n));
 }
 
 bool is_range(const toml::table& t) {
@@ -77,7 +65,7 @@ double range_number(const Reader& rd, const toml::table& t, const std::string& k
   if (n == nullptr) rd.fail(t, key, std::string("a range needs from, to and step; '") + part + "' is missing");
   if (auto i = n->value_exact<std::int64_t>()) return static_cast<double>(*i);
   if (auto d = n->value_exact<double>(); d && std::isfinite(*d)) return *d;
-  rd.fail(*n, key + "." + part, "must be a finite number, got " + type_name(*n));
+  rd.fail(*n, key + "." + part, "must be a finite number, got " + config::type_name(*n));
 }
 
 // { from, to, step }: from, from + step, ... up to to (inclusive, within 1e-9 steps).
@@ -140,7 +128,7 @@ std::vector<Entry> entries_of(const Reader& rd, const toml::table& root, const c
   std::vector<Entry> out;
   const toml::node* n = root.get(name);
   if (n == nullptr) return out;
-  if (!n->is_table()) rd.fail(*n, name, "must be a table, got " + type_name(*n));
+  if (!n->is_table()) rd.fail(*n, name, "must be a table, got " + config::type_name(*n));
   flatten(*n->as_table(), "", out);
   sort_by_position(out);
   return out;
@@ -175,12 +163,12 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
   spec.name = std::filesystem::path(file_name).stem().string();
   if (const toml::node* n = root.get("name")) {
     const auto s = n->value_exact<std::string>();
-    if (!s) rd.fail(*n, "name", "must be a string, got " + type_name(*n));
+    if (!s) rd.fail(*n, "name", "must be a string, got " + config::type_name(*n));
     spec.name = *s;
   }
   if (const toml::node* n = root.get("seeds")) {
     const auto i = n->value_exact<std::int64_t>();
-    if (!i) rd.fail(*n, "seeds", "must be an integer, got " + type_name(*n));
+    if (!i) rd.fail(*n, "seeds", "must be an integer, got " + config::type_name(*n));
     if (*i < 1 || *i > 1000000) rd.fail(*n, "seeds", "must be in [1, 1000000], got " + std::to_string(*i));
     spec.seeds = static_cast<int>(*i);
     spec.seeds_given = true;
@@ -206,7 +194,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
         axis.values.push_back(std::move(sv));
       }
     } else {
-      rd.fail(*e.node, e.key, "an axis is a list of values or a range { from, to, step }, got " + type_name(*e.node));
+      rd.fail(*e.node, e.key, "an axis is a list of values or a range { from, to, step }, got " + config::type_name(*e.node));
     }
     spec.axes.push_back(std::move(axis));
   }
@@ -221,7 +209,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
 
   if (const toml::node* n = root.get("paired")) {
     const auto* a = n->as_array();
-    if (a == nullptr) rd.fail(*n, "paired", "must be a list of axis keys, got " + type_name(*n));
+    if (a == nullptr) rd.fail(*n, "paired", "must be a list of axis keys, got " + config::type_name(*n));
     for (const auto& v : *a) {
       const auto s = v.value_exact<std::string>();
       if (!s) rd.fail(v, "paired", "must be a list of axis keys (strings)");

@@ -53,6 +53,14 @@ TEST_P(CarCamera, EgoAndLeadCentresProjectOntoTheirColours) {
 INSTANTIATE_TEST_SUITE_P(AllCameras, CarCamera,
                          ::testing::Values(CameraKind::chase, CameraKind::side, CameraKind::top));
 
+TEST(CarScene, CameraNamesAreTheScenariosAndTheCommandLines) {
+  EXPECT_EQ(camera_kind("chase"), CameraKind::chase);
+  EXPECT_EQ(camera_kind("side"), CameraKind::side);
+  EXPECT_EQ(camera_kind("top"), CameraKind::top);
+  EXPECT_EQ(camera_kind("Top"), std::nullopt);
+  EXPECT_EQ(camera_kind(""), std::nullopt);
+}
+
 TEST(CarScene, DistancePostsScrollWithTheEgoPosition) {
   SceneOptions opt;
   opt.camera = CameraKind::top;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
 namespace satsim::render {
 namespace {
 
@@ -9,6 +13,25 @@ TEST(Renderer, GivesACoreProfileContextOnLlvmpipe) {
   Renderer r(64, 32);
   EXPECT_NE(r.gl_version().find("Core Profile"), std::string::npos) << r.gl_version();
   EXPECT_NE(r.gl_renderer().find("llvmpipe"), std::string::npos) << r.gl_renderer();
+}
+
+// Mesa would crash inside OSMesaCreateContextAttribs on these; the renderer refuses them
+// first, in one line. (gtest_discover_tests runs each test in its own process.)
+TEST(Renderer, AnUnknownGalliumDriverIsAnErrorNotACrash) {
+  for (const char* driver : {"no-such-driver", "zink"}) {
+    ::setenv("GALLIUM_DRIVER", driver, 1);
+    try {
+      Renderer r(64, 32);
+      ADD_FAILURE() << driver;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("GALLIUM_DRIVER=") + driver +
+                                           " is not a driver OSMesa can render with here (llvmpipe or softpipe); "
+                                           "unset it or set one of those");
+    }
+  }
+  ::setenv("GALLIUM_DRIVER", "softpipe", 1);  // the other software rasteriser works
+  EXPECT_NO_THROW(Renderer(64, 32));
+  ::unsetenv("GALLIUM_DRIVER");
 }
 
 TEST(Renderer, OverlayRectanglesArePixelExactAndTopDown) {

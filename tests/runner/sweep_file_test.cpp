@@ -83,6 +83,11 @@ TEST(SweepFile, ErrorsAreOneLineAndLocated) {
   EXPECT_EQ(error_of(kBase + "[set]\nn = 1\n[axes]\nn = [1]\n"), "s.toml:5:5: n: is both in [set] and in [axes]");
   EXPECT_EQ(error_of("base = \"nope.toml\"\nseeds = 2\n"), "s.toml:1:8: base: no such file: " + kDir + "/nope.toml");
   EXPECT_EQ(error_of("seeds = 2\n"), "s.toml:1:1: base: is required (the base scenario file)");
+  // Type names are the scenario reader's (config::type_name), dates included.
+  EXPECT_EQ(error_of(kBase + "[axes]\nn = [1979-05-27]\n"),
+            "s.toml:3:6: n: a value must be a string, number, boolean or array, got a date");
+  EXPECT_EQ(error_of(kBase + "[axes]\nn = { from = 5, to = 10, step = \"x\" }\n"),
+            "s.toml:3:33: n.step: must be a finite number, got a string");
   EXPECT_EQ(error_of(kBase + "[axes\n"), "s.toml:2:6: Error while parsing table header: expected ']', saw '\\n'");
 }
 
