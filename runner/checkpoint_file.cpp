@@ -157,7 +157,8 @@ CheckpointFile read_checkpoint_for(const std::filesystem::path& out_dir, const s
   const std::filesystem::path path = checkpoint_state_path(out_dir);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError({path.string(), 0, 0}, "--resume", "no checkpoint here (was the run interrupted into this folder?)");
+    throw InputError({path.string(), 0, 0}, "--resume",
+                     "no checkpoint here (was the run interrupted into this folder?)");
   CheckpointFile f = parse_checkpoint(read_file(path), path.string());
   const ByteReader errors("", path.string());
   if (f.mode != mode) errors.fail("is a " + f.mode + " checkpoint, the scenario is " + mode);

@@ -105,8 +105,8 @@ std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
       done.fetch_add(1);
     }
   };
-  const std::size_t threads =
-      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), todo.size()));
+  const std::size_t threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), todo.size()));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   if (options.progress) {

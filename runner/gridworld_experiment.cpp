@@ -184,11 +184,11 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
 // Trains the learners of one algorithm whose slots are not Finished on `threads` worker
 // threads, while this thread reports progress and writes periodic checkpoints. Returns
 // when all are finished, or when a stop was requested and every worker has posted where
-// it stopped. `job(i, gate)` runs learner i.
+// it stopped. `job(i, gate, board)` runs learner i.
 void train_learners(std::vector<LearnerSlot>& slots, int threads,
                     const std::function<void(std::size_t, EpochGate&, LearnerBoard&)>& job,
-                    const std::function<void(std::size_t)>& progress, const std::function<void(LearnerBoard&)>& checkpoint,
-                    double checkpoint_every_s) {
+                    const std::function<void(std::size_t)>& progress,
+                    const std::function<void(LearnerBoard&)>& checkpoint, double checkpoint_every_s) {
   const std::size_t n = slots.size();
   LearnerBoard board(slots);
   std::vector<std::size_t> todo;
@@ -204,7 +204,8 @@ void train_learners(std::vector<LearnerSlot>& slots, int threads,
   };
   // Workers always run on their own threads, so this one can keep the checkpoint clock
   // without the learners ever reading a clock.
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), todo.size()));
+  const std::size_t workers =
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), todo.size()));
   std::vector<std::thread> pool;
   for (std::size_t t = 0; t < workers; ++t) pool.emplace_back(worker);
   auto last_checkpoint = std::chrono::steady_clock::now();
@@ -284,8 +285,9 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
     auto job = [&](std::size_t i, EpochGate& gate, LearnerBoard& board) {
       const int w = static_cast<int>(i / per_world), k = static_cast<int>(i % per_world);
       LearnerSlot& slot = current.learners[i];  // this worker's alone until it posts or finishes
-      LearnerProgress p = slot.status == LearnerSlot::Status::InProgress ? slot.progress
-                                                                         : fresh_progress(s.experiment, learner_seed(s.seed, w, k));
+      LearnerProgress p = slot.status == LearnerSlot::Status::InProgress
+                              ? slot.progress
+                              : fresh_progress(s.experiment, learner_seed(s.seed, w, k));
       bool finished = false;
       failures.run(i, [&] {
         try {
@@ -312,8 +314,8 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
       });
       save_payload(std::move(payload));  // written outside it: workers never wait for the disk
     };
-    train_learners(current.learners, options.threads, job, progress, checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr,
-                   options.checkpoint_every_s);
+    train_learners(current.learners, options.threads, job, progress,
+                   checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr, options.checkpoint_every_s);
     failures.rethrow();
     if (stop_requested()) {
       bool all_finished = true;

@@ -110,7 +110,8 @@ TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTh
     EXPECT_EQ(c.subjects[i]->passive.workload_effort_N, r.subjects[i].passive.workload_effort_N);
     EXPECT_TRUE(c.subjects[i]->passive_log == r.subjects[i].passive_log);
   }
-  EXPECT_EQ(describe_following_checkpoint(c, *scenario_), "training saved, 3 of 3 subjects finished (their logs written)");
+  EXPECT_EQ(describe_following_checkpoint(c, *scenario_),
+            "training saved, 3 of 3 subjects finished (their logs written)");
 
   // A log changed after the checkpoint is refused, not continued from.
   write_file_atomic(dir / "logs/subject_02_haptic.csv", "time_s\n");
@@ -118,8 +119,9 @@ TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTh
     read_back(dir, *scenario_);
     ADD_FAILURE() << "a changed log was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "state.ckpt: checkpoint: names " + (dir / "logs/subject_02_haptic.csv").string() +
-                                         ", which changed since the checkpoint (rerun without --resume to start again)");
+    EXPECT_EQ(std::string(e.what()),
+              "state.ckpt: checkpoint: names " + (dir / "logs/subject_02_haptic.csv").string() +
+                  ", which changed since the checkpoint (rerun without --resume to start again)");
   }
 }
 
@@ -134,7 +136,8 @@ TEST_F(FollowingCheckpointTest, SomeSubjectsFinishedResumesToTheSameBytesOnAnoth
   FollowingCheckpoint saved = read_back(dir, *scenario_);
   saved.subjects[0].reset();
   saved.subjects[2].reset();
-  EXPECT_EQ(describe_following_checkpoint(saved, *scenario_), "training saved, 1 of 3 subjects finished (their logs written)");
+  EXPECT_EQ(describe_following_checkpoint(saved, *scenario_),
+            "training saved, 1 of 3 subjects finished (their logs written)");
   FollowingOptions again;
   again.threads = 1;
   again.resume = &saved;
