@@ -97,8 +97,10 @@ int emit(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   const bool slurm = o.emit == "slurm";
   const auto file = std::filesystem::path(e.out_dir) / (slurm ? "bench_paper.slurm" : "bench_paper_parallel.sh");
   std::filesystem::create_directories(e.out_dir);
-  write_file_atomic(file, slurm ? runner::slurm_script(e, p.runs) : "#!/bin/sh\n" + runner::parallel_command(e, p.runs));
-  if (!slurm) std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  write_file_atomic(file,
+                    slurm ? runner::slurm_script(e, p.runs) : "#!/bin/sh\n" + runner::parallel_command(e, p.runs));
+  if (!slurm)
+    std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
   std::printf("wrote %s (%zu runs in %zu shards)\n%s %s, then when every task is done: %s %s\n", file.string().c_str(),
               p.runs, runner::emit_shards(e, p.runs), slurm ? "submit: sbatch" : "run:", file.string().c_str(),
               runner::shell_quote(e.satsim).c_str(), e.finish_command.c_str());
@@ -111,7 +113,8 @@ bool run(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   std::filesystem::create_directories(out);
   write_file_atomic(out / "bench_paper.toml", runner::paper_scale_toml(scale));
   std::vector<runner::SweepPart> parts;
-  for (std::size_t i = 0; i < p.sweeps.size(); ++i) parts.push_back({&p.plans[i], &p.scenarios[i], out / p.sweeps[i].folder});
+  for (std::size_t i = 0; i < p.sweeps.size(); ++i)
+    parts.push_back({&p.plans[i], &p.scenarios[i], out / p.sweeps[i].folder});
   runner::SweepRunOptions ro;
   ro.threads = resolve_threads(o.threads);
   ro.shard = shard;
@@ -162,7 +165,7 @@ int bench_paper_command(const BenchPaperOptions& o) {
       return kExitOk;
     }
     const runner::PaperScale scale = scale_of(o);
-    const std::filesystem::path out = o.out_dir.empty() ? std::filesystem::path(kDefaultOut) : std::filesystem::path(o.out_dir);
+    const std::filesystem::path out = std::filesystem::path(o.out_dir.empty() ? kDefaultOut : o.out_dir);
     runner::Shard shard;
     if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
     if (!o.emit.empty() && !o.shard.empty()) flag_error("--emit", "writes the script of every shard; drop --shard");

@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   paper_cmd->add_option("--partition", paper.partition, "--emit slurm: partition (default: the cluster's)");
   paper_cmd->add_option("--time", paper.time, "--emit slurm: time limit per array task (default 04:00:00)");
-  paper_cmd->add_option("--cpus", paper.cpus, "--emit slurm: CPUs per array task (default 2)")->check(CLI::Range(1, 1024));
+  paper_cmd->add_option("--cpus", paper.cpus, "--emit slurm: CPUs per array task (default 2)")
+      ->check(CLI::Range(1, 1024));
   paper_cmd->add_option("--jobs", paper.jobs, "--emit parallel: shards at once (default: one per core)")
       ->check(CLI::Range(1, 1024));
   paper_cmd->add_option("--from", paper.from, "Report from finished bench folders (one, or one per shard)");
@@ -175,9 +176,10 @@ int main(int argc, char** argv) {
   try {
     return run_subcommand();
   } catch (const satsim::StopRequested& stop) {
+    const bool keeps_runs = sweep_cmd->parsed() || paper_cmd->parsed();  // bench paper runs as sweeps
     std::fprintf(stderr, "satsim: stopped by %s; %s\n", satsim::signal_name(stop.signal).c_str(),
-                 sweep_cmd->parsed() ? "finished runs are kept, the same command continues with the others"
-                                     : "nothing of the interrupted run was written");
+                 keeps_runs ? "finished runs are kept, the same command continues with the others"
+                            : "nothing of the interrupted run was written");
     return satsim::stop_exit_code(stop.signal);
   }
 }

@@ -16,14 +16,13 @@ namespace {
 constexpr const char* kCommandLine = "<command line>";
 
 // Sets [set] `key` to `text` (from the command line), or adds it.
-void set_value(SweepSpec& spec, const std::string& key, const std::string& text, const std::string& flag) {
+void set_value(SweepSpec& spec, const std::string& key, const std::string& text) {
   for (auto& s : spec.settings)
     if (s.key == key) {
       s.value = {text, {kCommandLine, 0, 0}};
       return;
     }
   spec.settings.push_back({key, {text, {kCommandLine, 0, 0}}});
-  (void)flag;
 }
 
 // Keeps the learner.algorithms values that are one of `wanted`, in the file's order.
@@ -75,8 +74,8 @@ std::vector<PaperSweep> paper_sweeps(const PaperScale& scale, const std::filesys
   const std::string epochs = std::to_string(scale.epochs);
   if (scale.wants("4.2") || scale.wants("4.4")) {
     PaperSweep p{"sweep-4.2", read_sweep_file(sweep_dir / "bench_paper_4_2.toml")};
-    set_value(p.spec, "experiment.epochs", epochs, "--epochs");
-    set_value(p.spec, "experiment.learners", std::to_string(scale.learners), "--learners");
+    set_value(p.spec, "experiment.epochs", epochs);
+    set_value(p.spec, "experiment.learners", std::to_string(scale.learners));
     std::vector<std::string> algorithms{"satisficing"};
     if (scale.wants("4.2")) algorithms.insert(algorithms.end(), {"softmax", "greedy"});
     if (scale.wants("4.4")) algorithms.push_back("normalized_softmax");
@@ -85,9 +84,9 @@ std::vector<PaperSweep> paper_sweeps(const PaperScale& scale, const std::filesys
   }
   if (scale.wants("4.3")) {
     PaperSweep p{"sweep-4.3", read_sweep_file(sweep_dir / "bench_paper_4_3.toml")};
-    set_value(p.spec, "experiment.epochs", epochs, "--epochs");
-    set_value(p.spec, "experiment.learners", std::to_string(scale.learners_per_world()), "--learners");
-    set_value(p.spec, "world.random.worlds", std::to_string(kPaperWorldsPerDensity), "");
+    set_value(p.spec, "experiment.epochs", epochs);
+    set_value(p.spec, "experiment.learners", std::to_string(scale.learners_per_world()));
+    set_value(p.spec, "world.random.worlds", std::to_string(kPaperWorldsPerDensity));
     keep_algorithms(p.spec, {"satisficing", "softmax"});
     out.push_back(std::move(p));
   }
