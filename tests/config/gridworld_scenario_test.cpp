@@ -75,10 +75,20 @@ TEST(GridScenario, ErrorsNameFileLineAndKey) {
             "t.toml:5:13: world.random.obstacles: must leave the start and goal free: at most 2");
 }
 
-TEST(GridScenario, InlineMapErrorsKeepTheMapsOwnLine) {
-  const std::string e = error_of("mode = \"gridworld\"\n[world]\nmap_text = \"S..\\n..X\\n\"\n");
-  EXPECT_EQ(e.substr(0, 25), "t.toml:3:12: world.map_te");
-  EXPECT_NE(e.find("map_text:"), std::string::npos) << e;
+// One location: the file's line and column of the bad cell when the map is a multi-line
+// string (its lines are the file's), else the value's, with the place in the text.
+TEST(GridScenario, InlineMapErrorsHaveOneLocation) {
+  const std::string bad = "unknown map character 'X'; expected '#', '.', 'S', 'G' or 'H'";
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap_text = \"S..\\n..X\\n\"\n"),
+            "t.toml:3:12: world.map_text: line 2, column 3 of the text: " + bad);
+  // The newline right after the opening quotes is not part of the value: map line 2 is file line 5.
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap_text = \"\"\"\nS..\n..X\n..G\n\"\"\"\n"),
+            "t.toml:5:3: world.map_text: " + bad);
+  // On the quotes' line: the map starts at file column 15 (after "map_text = '''"), so its column 3 is 17.
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap_text = '''S.X\n..G'''\n"),
+            "t.toml:3:17: world.map_text: " + bad);
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\n", {{"world.map_text", "\"S..\\n..X\\n\""}}),
+            "<command line>: world.map_text: line 2, column 3 of the text: " + bad);
 }
 
 TEST(GridScenario, OverridesAreValidatedLikeTheFile) {
