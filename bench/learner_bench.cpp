@@ -7,8 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <string>
 
 #include "core/rng.h"
+#include "learner/finite_guard.h"
 #include "learner/normalized_softmax_learner.h"
 #include "learner/q_learner.h"
 #include "learner/satisficing_learner.h"
@@ -52,17 +54,32 @@ struct Grid {
 // of a real run (the tremble is not yet flushed to 0 and costs its draws).
 constexpr std::uint64_t kEpochCycle = 20000;
 
-template <TabularLearner Learner>
+// With a guard, each update's entries are checked as the runners do (learner/finite_guard.h):
+// AtOnce right after the update, Deferred after the next explore (the gridworld runner's
+// way, at once on a self-loop), to measure their cost against the same loop without.
+enum class Guard { None, AtOnce, Deferred };
+
+template <Guard G = Guard::None, TabularLearner Learner>
 void run_steps(benchmark::State& state, Learner learner) {
   static const Grid grid;
   Rng learner_rng(derive_named_seed(1, "learner")), world_rng(derive_named_seed(1, "world"));
   std::uint64_t epoch = 0;
   learner.begin_epoch(epoch);
   StateId s = world_rng.below(kStates - 1);
+  DeferredFiniteCheck deferred;
+  auto where = [] { return std::string("bench"); };
   for (auto _ : state) {
     const ActionId a = learner.explore(s, learner_rng);
+    if constexpr (G == Guard::Deferred) deferred.check(learner.tables(), where);
     const Outcome o = grid.outcome[s][a];
     learner.update(s, a, o.reward, o.next, o.terminal, learner_rng);
+    if constexpr (G == Guard::AtOnce) check_finite_update(learner.tables(), s, a, where);
+    if constexpr (G == Guard::Deferred) {
+      if (o.next == s)
+        check_finite_update(learner.tables(), s, a, where);
+      else
+        deferred.arm(s, a);
+    }
     if (o.terminal) {
       learner.begin_epoch(++epoch % kEpochCycle);
       s = world_rng.below(kStates - 1);
@@ -81,6 +98,18 @@ void BM_Satisficing(benchmark::State& state) {
 void BM_QLearning(benchmark::State& state, Algorithm exploration) {
   run_steps(state, QLearner(kStates, kActions, LearnerParams{}, exploration));
 }
+void BM_SatisficingGuarded(benchmark::State& state, Guard g) {
+  if (g == Guard::AtOnce)
+    run_steps<Guard::AtOnce>(state, SatisficingLearner(kStates, kActions, LearnerParams{}));
+  else
+    run_steps<Guard::Deferred>(state, SatisficingLearner(kStates, kActions, LearnerParams{}));
+}
+void BM_QLearningGuarded(benchmark::State& state, Guard g) {
+  if (g == Guard::AtOnce)
+    run_steps<Guard::AtOnce>(state, QLearner(kStates, kActions, LearnerParams{}, Algorithm::Greedy));
+  else
+    run_steps<Guard::Deferred>(state, QLearner(kStates, kActions, LearnerParams{}, Algorithm::Greedy));
+}
 void BM_NormalizedSoftmax(benchmark::State& state) {
   run_steps(state, NormalizedSoftmaxLearner(kStates, kActions, LearnerParams{}));
 }
@@ -91,6 +120,10 @@ BENCHMARK_CAPTURE(BM_QLearning, boltzmann, Algorithm::Boltzmann);
 BENCHMARK_CAPTURE(BM_QLearning, epsilon_greedy, Algorithm::EpsilonGreedy);
 BENCHMARK_CAPTURE(BM_QLearning, greedy, Algorithm::Greedy);
 BENCHMARK(BM_NormalizedSoftmax);
+BENCHMARK_CAPTURE(BM_SatisficingGuarded, at_once, Guard::AtOnce);
+BENCHMARK_CAPTURE(BM_SatisficingGuarded, deferred, Guard::Deferred);
+BENCHMARK_CAPTURE(BM_QLearningGuarded, greedy_at_once, Guard::AtOnce);
+BENCHMARK_CAPTURE(BM_QLearningGuarded, greedy_deferred, Guard::Deferred);
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 #include <algorithm>
 
 #include "core/rng.h"
+#include "sim/car/car_following_sim.h"
+#include "sim/car/finite_check.h"
 #include "sim/car/lead_controller.h"
 #include "sim/car/lead_profile.h"
 #include "sim/car/road_world.h"
@@ -55,6 +57,36 @@ void BM_RoadWorldStep(benchmark::State& state) {
       benchmark::Counter(w.dt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RoadWorldStep)->UseRealTime();
+
+// One whole car-following step (lead control, synthetic driver, pedal, Bullet, sensors,
+// comfort, record) behind a constant-speed lead.
+void BM_CarFollowingStep(benchmark::State& state) {
+  CarFollowingParams p;
+  CarFollowingSim sim(p, LeadProfile::constant(p.world.initial_speed_mps), SyntheticDriverParams{});
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step().gap_m);
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(p.world.dt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CarFollowingStep)->UseRealTime();
+
+// The runner's per-step guard alone (16 finite checks on a step's record and comfort
+// measures, sim/car/finite_check.h): its cost as a share of BM_CarFollowingStep.
+void BM_StepFiniteCheck(benchmark::State& state) {
+  StepRecord r;
+  r.lead_position_m = 400.0;
+  r.ego_position_m = 360.0;
+  r.lead_speed_mps = 25.0;
+  r.ego_speed_mps = 24.0;
+  r.gap_m = 35.5;
+  r.headway_s = 1.48;
+  r.pedal_position = 0.31;
+  ComfortMeasures c;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(first_non_finite(r, c).has_value());
+  }
+}
+BENCHMARK(BM_StepFiniteCheck);
 
 }  // namespace
 

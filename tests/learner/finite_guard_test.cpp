@@ -102,3 +102,27 @@ TEST(FiniteGuard, QTableChecksOnlyTheUpdatedPair) {
 
 }  // namespace
 }  // namespace satsim::learner
+
+namespace satsim::learner {
+namespace {
+
+TEST(DeferredFiniteCheck, ChecksTheArmedEntryOnceAndOnlyWhenArmed) {
+  Tables t(2, 3, TableKind::GainLoss, 1.0);
+  DeferredFiniteCheck deferred;
+  auto where = [] { return std::string("epoch 4"); };
+  t.g(1, 2) = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(deferred.check(t, where));  // not armed: nothing to check
+  deferred.arm(0, 1);
+  EXPECT_NO_THROW(deferred.check(t, where));  // (0, 1) is finite; the poisoned entry is elsewhere
+  deferred.arm(1, 2);
+  try {
+    deferred.check(t, where);
+    ADD_FAILURE() << "no error";
+  } catch (const NumericalError& e) {
+    EXPECT_STREQ(e.what(), "epoch 4: table G at state 1, action 2 is inf");
+  }
+  EXPECT_NO_THROW(deferred.check(t, where));  // disarmed by the check
+}
+
+}  // namespace
+}  // namespace satsim::learner
