@@ -348,6 +348,7 @@ void read_learner(Section& root, FollowingScenario& s) {
   l.train_hold_s = sec->number("train_hold_s", l.train_hold_s, closed(0.0, 60.0));
   l.test_hold_s = sec->number("test_hold_s", l.test_hold_s, closed(0.0, 60.0));
   l.max_hold_s = sec->number("max_hold_s", l.max_hold_s, closed(0.0, 3600.0));
+  l.try_each_action_first = sec->boolean("try_each_action_first", l.try_each_action_first);
   if (l.max_hold_s > 0.0 && l.max_hold_s < std::max(l.train_hold_s, l.test_hold_s))
     sec->fail("max_hold_s", "must be 0 (no cap) or at least train_hold_s and test_hold_s");
   s.sensors.headway_edges_s =
@@ -377,6 +378,9 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
     sec->fail("policy", "a policy file is tested, not trained: use run = \"test\" or \"all\"");
   if (auto t = sec->section("train")) {
     s.trainer.distracted = t->boolean("distracted", s.trainer.distracted);
+    s.trainer.time_headway_s = t->number("time_headway_s", s.trainer.time_headway_s, closed(0.0, 5.0));
+    if (s.trainer.time_headway_s > 0.0 && s.trainer.kind != TrainerSpec::Kind::Synthetic)
+      t->fail("time_headway_s", "only a synthetic trainer has a time headway (drivers.trainer = \"synthetic\")");
     t->finish();
   }
   if (auto t = sec->section("test")) {
@@ -402,6 +406,7 @@ void read_reward(Section& root, FollowingScenario& s) {
   model_check(*sec, [&] { car::check_comfort_params(c); });
   s.learner.reward = sec->number("reward", s.learner.reward, above(0.0));
   s.learner.collision_penalty = sec->number("collision_penalty", s.learner.collision_penalty, above(0.0));
+  s.learner.danger_penalty = sec->number("danger_penalty", s.learner.danger_penalty, closed(0.0, 1e6));
   sec->finish();
 }
 
@@ -600,7 +605,8 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
   const char* run = s.phases.run == PhaseSpec::Run::Train ? "train" : s.phases.run == PhaseSpec::Run::Test ? "test"
                                                                                                             : "all";
   toml::table phases{{"run", run},
-                     {"train", toml::table{{"distracted", s.trainer.distracted}}},
+                     {"train", toml::table{{"distracted", s.trainer.distracted},
+                                           {"time_headway_s", s.trainer.time_headway_s}}},
                      {"test", toml::table{{"subjects", s.phases.subjects},
                                           {"distracted", s.phases.subjects_distracted},
                                           {"common_seeds", s.phases.common_seeds},
@@ -637,6 +643,7 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                               {"train_hold_s", l.train_hold_s},
                               {"test_hold_s", l.test_hold_s},
                               {"max_hold_s", l.max_hold_s},
+                              {"try_each_action_first", l.try_each_action_first},
                               {"headway_edges_s", list(s.sensors.headway_edges_s)},
                               {"inverse_ttc_edges_per_s", list(s.sensors.inverse_ttc_edges_per_s)}}},
       {"phases", phases},
@@ -647,7 +654,8 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                              {"reversal_deadband_per_s", c.reversal_deadband_per_s},
                              {"intent_deadband", c.intent_deadband},
                              {"reward", l.reward},
-                             {"collision_penalty", l.collision_penalty}}},
+                             {"collision_penalty", l.collision_penalty},
+                             {"danger_penalty", l.danger_penalty}}},
       {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz},
                              {"segment_logs", s.output.segment_logs},
                              {"checkpoint_every_s", s.output.checkpoint_every_s}}},

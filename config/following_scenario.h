@@ -52,6 +52,7 @@ struct TrainerSpec {
   Kind kind = Kind::Synthetic;
   car::ScriptedDriverParams scripted;  // Kind::Scripted: the trace, inline
   bool distracted = false;             // the trainer does the secondary task while training
+  double time_headway_s = 0.0;         // > 0: the synthetic trainer's desired time headway instead of its draw
 };
 
 struct PhaseSpec {
@@ -73,6 +74,12 @@ struct FollowingLearnerSpec {
   double max_hold_s = 3.0;             // a decision also ends here even if the state has not changed; 0 = never
   double reward = 1.0;                 // reinforcer of a decision spent entirely comfortable (scaled by the share)
   double collision_penalty = 1.0;      // a decision with a collision gets -collision_penalty
+  // Departures from Section 5.1, off by default (docs/results/paper-section5.md says why one
+  // would turn them on):
+  double danger_penalty = 0.0;         // > 0: a decision with time under danger_headway_s gets
+                                       // -danger_penalty x that share (the paper penalises collisions only)
+  bool try_each_action_first = false;  // training tries every action of a state once, in random
+                                       // order, before exploring its strongly satisficing set
 };
 
 struct OutputSpec {

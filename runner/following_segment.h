@@ -38,6 +38,7 @@ struct Decision {
   bool episode_ended = false;    // EndEpisode response: the next state starts a new episode
   std::int32_t next_state = 0;   // state bin on the decision's last step
   double end_time_s = 0.0;       // segment time at the end of its last step
+  double danger_share = 0.0;     // share of its steps with headway under the danger threshold
 };
 
 // Who drives a segment and with what randomness.
@@ -111,7 +112,7 @@ SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpe
       d.state = state;
       d.action = static_cast<std::int32_t>(choose(state));
       sim.set_haptic_action(d.action);
-      std::uint64_t comfortable = 0;
+      std::uint64_t comfortable = 0, in_danger = 0;
       bool done = false;
       while (!done && step < total_steps) {
         const car::StepRecord& r = filter(sim.step());
@@ -125,6 +126,7 @@ SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpe
         ++step;
         ++d.steps;
         comfortable += r.reward > 0.0 ? 1u : 0u;
+        in_danger += r.headway_s < s.danger_headway_s ? 1u : 0u;
         d.collision |= r.collision != 0;
         d.episode_ended = sim.ended();
         d.next_state = r.state_bin;
@@ -134,6 +136,7 @@ SegmentResult drive_segment(const config::FollowingScenario& s, const SegmentSpe
       }
       if (!done) break;  // the segment ended mid-decision
       d.comfort_share = static_cast<double>(comfortable) / static_cast<double>(d.steps);
+      d.danger_share = static_cast<double>(in_danger) / static_cast<double>(d.steps);
       decided(d);
       ++out.decisions;
       state = d.next_state;

@@ -30,13 +30,25 @@ TrainingResult train_pedal(const config::FollowingScenario& s, const car::Driver
   seg.label = "training";
 
   std::uint64_t epoch = 0;
+  const learner::ActionMask all_actions = (learner::ActionMask{1} << actions) - 1u;
+  std::vector<learner::ActionMask> tried(car::kStateCount, 0);
   auto choose = [&](std::int32_t state) {
     throw_if_stop_requested();  // at every decision; a stopped training runs again on resume
-    ++out.visits[static_cast<std::size_t>(state)];
+    const auto i = static_cast<std::size_t>(state);
+    ++out.visits[i];
+    if (s.learner.try_each_action_first && tried[i] != all_actions) {
+      const learner::ActionMask untried = all_actions & ~tried[i];
+      const learner::ActionId a = learner::nth_member(untried, rng.below(learner::set_size(untried)));
+      tried[i] |= learner::ActionMask{1} << a;
+      return a;
+    }
     return learner.explore(static_cast<learner::StateId>(state), rng);
   };
   auto decided = [&](const Decision& d) {
-    const double r = d.collision ? -s.learner.collision_penalty : s.learner.reward * d.comfort_share;
+    const bool in_danger = s.learner.danger_penalty > 0.0 && d.danger_share > 0.0;
+    const double r = d.collision ? -s.learner.collision_penalty
+                     : in_danger ? -s.learner.danger_penalty * d.danger_share
+                                 : s.learner.reward * d.comfort_share;
     out.rewarded_decisions += r > 0.0 ? 1u : 0u;
     out.penalised_decisions += r < 0.0 ? 1u : 0u;
     learner.begin_epoch(epoch++);

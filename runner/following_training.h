@@ -14,6 +14,12 @@
 //   updated after begin_epoch(t). alpha is constant (0.1, Section 5.1) so only the
 //   tremble depends on t; with decisions of ~0.7-3 s the tremble is negligible after the
 //   first ~2-3 simulated hours, i.e. it matters for the whole 15-minute run.
+// Two departures from Section 5.1, off by default: reward.danger_penalty turns time under
+// the danger headway into a penalty (the paper penalises collisions only, which a careful
+// trainer never has), and learner.try_each_action_first tries every action of a state once
+// before the strongly satisficing set takes over (the set otherwise keeps the first action
+// tried when rewards are plentiful and penalties absent: the reward-rich lock-in).
+// The danger share is of the decision's physics steps, like the comfort share.
 
 #include <cstdint>
 #include <string>
