@@ -1,5 +1,7 @@
 #include "runner/checkpoint_file.h"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,7 +16,8 @@ namespace {
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("satsim_checkpoint_file_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("satsim_checkpoint_file_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,5 +1,7 @@
 #include "runner/following_checkpoint.h"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -37,7 +39,8 @@ config::FollowingScenario load() {
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("satsim_following_checkpoint_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("satsim_following_checkpoint_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }

@@ -1,5 +1,7 @@
 #include "runner/gridworld_checkpoint.h"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -18,7 +20,8 @@ namespace {
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("satsim_grid_checkpoint_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("satsim_grid_checkpoint_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }

@@ -27,7 +27,20 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(SATSIM_SOURCE_DIR) / "scenarios";
-const fs::path kWork = fs::temp_directory_path() / "satsim_resume_cli";
+bool& made_work() {
+  static bool made = false;
+  return made;
+}
+
+// This process's own folder, made on first use: ctest runs the cases as parallel processes.
+const fs::path& work() {
+  static const fs::path dir = [] {
+    std::string templ = (fs::temp_directory_path() / "satsim-resume-XXXXXX").string();
+    made_work() = true;
+    return fs::path(::mkdtemp(templ.data()) != nullptr ? templ : "satsim-resume-work");
+  }();
+  return dir;
+}
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -119,6 +132,7 @@ bool has_temporaries(const fs::path& dir) {
 
 struct Mode {
   std::string name;
+  friend void PrintTo(const Mode& m, std::ostream* os) { *os << m.name; }
   std::vector<std::string> args;  // scenario and overrides, without --out / --threads
   // True once the run has saved enough to make the interruption interesting.
   std::function<bool(const fs::path&)> checkpointed;
@@ -151,25 +165,25 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
 
 class ResumeCli : public testing::TestWithParam<Mode> {
  protected:
-  fs::path dir(const std::string& what) const { return kWork / (GetParam().name + "_" + what); }
+  fs::path dir(const std::string& what) const { return work() / (GetParam().name + "_" + what); }
 
-  // The uninterrupted run on 2 threads (once per mode).
+  // The uninterrupted run on 2 threads (once per mode and process).
   fs::path reference() {
     static std::map<std::string, fs::path> made;
     const fs::path out = dir("reference");
     if (made.count(GetParam().name) != 0) return out;
     made[GetParam().name] = out;
     fs::remove_all(out);
-    fs::create_directories(kWork);
-    const int status = run(with(GetParam().args, {"--out", out.string(), "--threads", "2"}), kWork / "reference.log");
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_all(kWork / "reference.log");
+    fs::create_directories(work());
+    const int status = run(with(GetParam().args, {"--out", out.string(), "--threads", "2"}), work() / "reference.log");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_all(work() / "reference.log");
     return out;
   }
 
   // Starts the run into `out` and returns once it has checkpointed (or fails).
   pid_t start_and_wait_for_checkpoint(const fs::path& out, const fs::path& log) {
     fs::remove_all(out);
-    fs::create_directories(kWork);
+    fs::create_directories(work());
     const pid_t pid = spawn(with(GetParam().args, {"--out", out.string(), "--threads", "2"}), log);
     EXPECT_GT(pid, 0);
     int status = 0;
@@ -179,7 +193,7 @@ class ResumeCli : public testing::TestWithParam<Mode> {
   }
 
   void resume_and_compare(const fs::path& out, const fs::path& reference_out) {
-    const fs::path log = kWork / (GetParam().name + "_resume.log");
+    const fs::path log = work() / (GetParam().name + "_resume.log");
     const int status = run({"run", "--resume", out.string(), "--threads", "1", "--quiet"}, log);
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_all(log);
     EXPECT_FALSE(fs::exists(out / "checkpoint")) << "a finished run keeps no checkpoint";
@@ -189,7 +203,7 @@ class ResumeCli : public testing::TestWithParam<Mode> {
 
 TEST_P(ResumeCli, SigtermStopsCleanlyAndResumeGivesTheSameBytes) {
   const fs::path ref = reference();
-  const fs::path out = dir("sigterm"), log = kWork / (GetParam().name + "_sigterm.log");
+  const fs::path out = dir("sigterm"), log = work() / (GetParam().name + "_sigterm.log");
   const pid_t pid = start_and_wait_for_checkpoint(out, log);
   ASSERT_GT(pid, 0);
   ASSERT_EQ(kill(pid, SIGTERM), 0);
@@ -205,7 +219,7 @@ TEST_P(ResumeCli, SigtermStopsCleanlyAndResumeGivesTheSameBytes) {
 
   // A checkpoint of another scenario is refused, and left as it was.
   const std::string before = read_all(out / "checkpoint/state.ckpt");
-  const fs::path refused = kWork / (GetParam().name + "_refused.log");
+  const fs::path refused = work() / (GetParam().name + "_refused.log");
   const int other = run(with(GetParam().args, {"--set", "seed=99", "--resume", out.string()}), refused);
   ASSERT_TRUE(WIFEXITED(other));
   EXPECT_EQ(WEXITSTATUS(other), 2);
@@ -217,7 +231,7 @@ TEST_P(ResumeCli, SigtermStopsCleanlyAndResumeGivesTheSameBytes) {
 
 TEST_P(ResumeCli, SigkillLeavesAPeriodicCheckpointThatResumesToTheSameBytes) {
   const fs::path ref = reference();
-  const fs::path out = dir("sigkill"), log = kWork / (GetParam().name + "_sigkill.log");
+  const fs::path out = dir("sigkill"), log = work() / (GetParam().name + "_sigkill.log");
   const pid_t pid = start_and_wait_for_checkpoint(out, log);
   ASSERT_GT(pid, 0);
   ASSERT_EQ(kill(pid, SIGKILL), 0);
@@ -227,29 +241,37 @@ TEST_P(ResumeCli, SigkillLeavesAPeriodicCheckpointThatResumesToTheSameBytes) {
   resume_and_compare(out, ref);
 }
 
+// The work folder goes when the process ends (on a failure too: the logs are in the messages).
+struct Cleanup : testing::Environment {
+  void TearDown() override {
+    if (made_work()) fs::remove_all(work());
+  }
+};
+const testing::Environment* const kCleanup = testing::AddGlobalTestEnvironment(new Cleanup);
+
 INSTANTIATE_TEST_SUITE_P(Modes, ResumeCli, testing::Values(gridworld(), car_following()),
-                         [](const testing::TestParamInfo<Mode>& info) { return info.param.name; });
+                         [](const testing::TestParamInfo<Mode>& p) { return p.param.name; });
 
 }  // namespace
 
 namespace {
 
 TEST(ResumeCliInput, NoCheckpointNoFileAndAnotherOutFolderAreBadInput) {
-  fs::create_directories(kWork / "empty");
-  const fs::path log = kWork / "input.log";
-  int status = run({"run", "--resume", (kWork / "empty").string()}, log);
+  fs::create_directories(work() / "empty");
+  const fs::path log = work() / "input.log";
+  int status = run({"run", "--resume", (work() / "empty").string()}, log);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_EQ(read_all(log), (kWork / "empty/checkpoint/scenario.toml").string() +
+  EXPECT_EQ(read_all(log), (work() / "empty/checkpoint/scenario.toml").string() +
                                ": --resume: no checkpoint here (was a run interrupted into this folder?)\n");
   status = run({"run", "--quiet"}, log);
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_EQ(read_all(log), "<command line>: file: a scenario file (or --resume DIR) is required\n");
-  status = run({"run", "--resume", (kWork / "empty").string(), "--out", (kWork / "elsewhere").string()}, log);
+  status = run({"run", "--resume", (work() / "empty").string(), "--out", (work() / "elsewhere").string()}, log);
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_EQ(read_all(log), "<command line>: --out: a resumed run writes into the folder it continues: leave --out out "
-                           "or give " + (kWork / "empty").string() + "\n");
-  EXPECT_FALSE(fs::exists(kWork / "elsewhere"));
+                           "or give " + (work() / "empty").string() + "\n");
+  EXPECT_FALSE(fs::exists(work() / "elsewhere"));
 }
 
 }  // namespace
