@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
 
 #include "app/bench_paper_report.h"
 #include "app/commands.h"
@@ -132,8 +133,11 @@ bool run(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
 // and the bench's report, from the runs' files in `dirs`.
 void report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out, bool print) {
   const runner::PaperResults results = runner::read_paper_results(dirs);
-  for (const char* folder : {"sweep-4.2", "sweep-4.3"}) {
-    if (!std::filesystem::exists(dirs.front() / folder)) continue;
+  const runner::PaperScale& scale = results.scale;
+  const std::pair<const char*, bool> parts[] = {{"sweep-4.2", scale.wants("4.2") || scale.wants("4.4")},
+                                                {"sweep-4.3", scale.wants("4.3")}};
+  for (const auto& [folder, wanted] : parts) {
+    if (!wanted) continue;  // a folder of another scale, left alone
     std::vector<std::filesystem::path> part;
     for (const auto& d : dirs) part.push_back(d / folder);
     const auto tables = runner::merge_sweep(part);
@@ -143,9 +147,9 @@ void report(const std::vector<std::filesystem::path>& dirs, const std::filesyste
     files.write_to(out / folder);
   }
   if (dirs.front() != out) {
-    runner::OutputSet scale;
-    scale.add("bench_paper.toml", runner::paper_scale_toml(results.scale));
-    scale.write_to(out);
+    runner::OutputSet scale_file;
+    scale_file.add("bench_paper.toml", runner::paper_scale_toml(scale));
+    scale_file.write_to(out);
   }
   const std::string md = write_paper_report(results, out);
   if (print) std::printf("%s", md.c_str());
