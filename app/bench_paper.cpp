@@ -90,7 +90,7 @@ int emit(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   e.job_name = "satsim-bench-paper";
   e.shard_command = shard_command(scale);
   e.finish_command = "bench paper --from " + runner::shell_quote(e.out_dir);
-  e.shards = o.shards > 0 ? o.shards : p.runs;  // one run a task: the runs are of even size
+  e.shards = o.shards > 0 ? o.shards : p.runs;  // one run a task: the longest run bounds the time
   e.partition = o.partition;
   e.time = o.time;
   e.cpus = o.cpus;

@@ -8,8 +8,8 @@
 //   DIR/bench_paper.toml   the scale (learners, epochs, sections): what `--from DIR` reports
 //   DIR/sweep-4.2/         the sweep folder of Sections 4.2/4.4 (when either is asked for)
 //   DIR/sweep-4.3/         the sweep folder of Section 4.3
-// Each run is one algorithm in one configuration, so the runs are many and of even
-// size, and the report is built from the runs' files only: the same bytes whether
+// Each run is one algorithm in one configuration, so the runs are many (40 at the
+// default sections), and the report is built from the runs' files only: the same bytes whether
 // the runs ran in one process, on any thread count, or as shards on a cluster.
 
 #include <cstdint>
