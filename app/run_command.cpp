@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "config/scenario.h"
 #include "core/input_error.h"
+#include "core/numerical_error.h"
 #include "core/stop_request.h"
 #include "runner/checkpoint_file.h"
 #include "runner/following_checkpoint.h"
@@ -187,6 +188,7 @@ int run_command(const RunOptions& options) {
     std::fprintf(stderr, "satsim run: note: %s holds the checkpoint of an interrupted run; this run replaces it "
                          "(satsim run --resume %s continues it instead)\n",
                  runner::checkpoint_dir(out_dir).string().c_str(), out_dir.string().c_str());
+  const bool out_existed = fs::exists(out_dir);
   try {
     const runner::CheckpointFile* from = resume ? &*resume : nullptr;
     if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
@@ -209,6 +211,14 @@ int run_command(const RunOptions& options) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
+  } catch (const NumericalError& e) {
+    // A resumed run would meet the same NaN: its checkpoint goes, and so does the folder
+    // if this run made it (outputs are only written at the end, so it holds nothing else).
+    runner::remove_checkpoint(out_dir);
+    std::error_code ec;
+    if (!out_existed) fs::remove(out_dir, ec);  // only when empty
+    std::fprintf(stderr, "satsim run: %s: %s\n", file.c_str(), e.what());
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "satsim run: %s: %s\n", file.c_str(), e.what());
     return kExitFailure;
