@@ -173,6 +173,7 @@ FollowingCheckpointer::FollowingCheckpointer(const config::FollowingScenario& s,
 }
 
 void FollowingCheckpointer::trained(const TrainingResult& training, double wall_seconds) {
+  if (out_dir_.empty()) return;  // nothing to write: no copy of the logs either
   std::lock_guard lock(mutex_);
   state_.training = training;
   state_.train_wall_seconds = wall_seconds;
@@ -180,6 +181,7 @@ void FollowingCheckpointer::trained(const TrainingResult& training, double wall_
 }
 
 void FollowingCheckpointer::subject_done(std::size_t i, const SubjectResult& result, double test_wall_seconds) {
+  if (out_dir_.empty()) return;
   std::lock_guard lock(mutex_);
   state_.subjects[i] = result;
   state_.test_wall_seconds = test_wall_seconds;
