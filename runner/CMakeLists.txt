@@ -10,6 +10,8 @@ target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_g
 # Pictures of runs (render/ on OSMesa): gridworld policy and value maps, car-following episodes.
 target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp episode_pictures.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_render)
+# Car-following sweeps: their runs, metrics and report, on the sweep worker pool.
+target_sources(satsim_runner PRIVATE sweep_pool.cpp sweep_following.cpp)
 # satsim check: expectations of scenario files against their runs.
 target_sources(satsim_runner PRIVATE check.cpp)
 # Sweeps: sweep files, expansion and plan, resumable execution, merge and report, cluster scripts.

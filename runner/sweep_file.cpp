@@ -210,6 +210,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
   if (const toml::node* n = root.get("paired")) {
     const auto* a = n->as_array();
     if (a == nullptr) rd.fail(*n, "paired", "must be a list of axis keys, got " + config::type_name(*n));
+    spec.paired_given = true;
     for (const auto& v : *a) {
       const auto s = v.value_exact<std::string>();
       if (!s) rd.fail(v, "paired", "must be a list of axis keys (strings)");

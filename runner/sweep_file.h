@@ -49,6 +49,7 @@ struct SweepSpec {
   int seeds = 1;                       // replicates per configuration
   bool seeds_given = false;            // `seeds` was written (the replicate axis is then shown)
   std::vector<std::string> paired;     // axes that do not enter the derived seed
+  bool paired_given = false;           // `paired` was written (else the mode's default applies, sweep_plan.h)
   std::vector<SweepSetting> settings;  // [set], in file order
   std::vector<SweepAxis> axes;         // [axes], in file order
 };

@@ -10,6 +10,7 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/rng.h"
+#include "runner/sweep_following.h"
 
 namespace satsim::runner {
 namespace {
@@ -25,8 +26,8 @@ std::string run_id(std::size_t index, std::size_t total, const std::vector<confi
   return "r" + number + "-" + hex64(fnv1a64(canonical)).substr(0, 8);
 }
 
-bool is_paired(const SweepSpec& spec, const std::string& key) {
-  return std::find(spec.paired.begin(), spec.paired.end(), key) != spec.paired.end();
+bool is_paired(const SweepPlan& plan, const std::string& key) {
+  return std::find(plan.paired.begin(), plan.paired.end(), key) != plan.paired.end();
 }
 
 // Where an error about `key` came from in the sweep file, if from an axis or [set].
@@ -60,19 +61,18 @@ SweepPlan expand_sweep(const SweepSpec& spec) {
   std::vector<config::Override> fixed;
   for (const auto& s : spec.settings) fixed.push_back({s.key, s.value.text});
   const bool seed_axis = std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == "seed"; });
-  std::uint64_t base_seed = 0;
-  if (!seed_axis) {
-    config::LoadedScenario base;
-    try {
-      base = config::load_scenario(spec.base, fixed);
-    } catch (const InputError& e) {
-      if (e.where().file != kCommandLine) throw;
-      const InputLocation* where = origin(spec, SweepRun{}, e.key());
-      throw InputError(where != nullptr ? *where : InputLocation{spec.file, 0, 0}, e.key(), e.detail());
-    }
-    const auto* grid = std::get_if<config::GridScenario>(&base.spec);
-    if (grid == nullptr) throw InputError({spec.file, 0, 0}, "base", "sweeps run gridworld scenarios only");
-    base_seed = grid->seed;
+  config::LoadedScenario base;
+  try {
+    base = config::load_scenario(spec.base, fixed);
+  } catch (const InputError& e) {
+    if (e.where().file != kCommandLine) throw;
+    const InputLocation* where = origin(spec, SweepRun{}, e.key());
+    throw InputError(where != nullptr ? *where : InputLocation{spec.file, 0, 0}, e.key(), e.detail());
+  }
+  const std::uint64_t base_seed = std::visit([](const auto& s) { return s.seed; }, base.spec);
+  if (std::holds_alternative<config::FollowingScenario>(base.spec)) {
+    plan.mode = kFollowingMode;
+    apply_following_defaults(spec, fixed, plan.paired);
   }
 
   std::size_t total = static_cast<std::size_t>(spec.seeds);
@@ -94,7 +94,7 @@ SweepPlan expand_sweep(const SweepSpec& spec) {
       const std::string& v = spec.axes[a].values[at[a]].text;
       run.values.push_back(v);
       run.overrides.push_back({spec.axes[a].key, v});
-      if (!is_paired(spec, spec.axes[a].key)) coordinates += spec.axes[a].key + "=" + v + "\n";
+      if (!is_paired(plan, spec.axes[a].key)) coordinates += spec.axes[a].key + "=" + v + "\n";
     }
     if (seed_axis) {
       const auto& v = run.values[static_cast<std::size_t>(
@@ -113,21 +113,25 @@ SweepPlan expand_sweep(const SweepSpec& spec) {
   return plan;
 }
 
+config::LoadedScenario load_sweep_run(const SweepSpec& spec, const SweepRun& run) {
+  try {
+    return config::load_scenario(spec.base, run.overrides);
+  } catch (const InputError& e) {
+    if (e.where().file != kCommandLine) throw;
+    const InputLocation* where = origin(spec, run, e.key());
+    throw InputError(where != nullptr ? *where : InputLocation{spec.file, 0, 0}, e.key(),
+                     e.detail() + " (run " + run.id + ")");
+  }
+}
+
 std::vector<config::GridScenario> load_sweep_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
   std::vector<config::GridScenario> out;
   out.reserve(plan.runs.size());
   for (const auto& run : plan.runs) {
-    try {
-      auto loaded = config::load_scenario(spec.base, run.overrides);
-      auto* grid = std::get_if<config::GridScenario>(&loaded.spec);
-      if (grid == nullptr) throw InputError({spec.file, 0, 0}, "base", "sweeps run gridworld scenarios only");
-      out.push_back(std::move(*grid));
-    } catch (const InputError& e) {
-      if (e.where().file != kCommandLine) throw;
-      const InputLocation* where = origin(spec, run, e.key());
-      throw InputError(where != nullptr ? *where : InputLocation{spec.file, 0, 0}, e.key(),
-                       e.detail() + " (run " + run.id + ")");
-    }
+    auto loaded = load_sweep_run(spec, run);
+    auto* grid = std::get_if<config::GridScenario>(&loaded.spec);
+    if (grid == nullptr) throw InputError({spec.file, 0, 0}, "base", "is not a gridworld scenario (see sweep_following.h)");
+    out.push_back(std::move(*grid));
   }
   return out;
 }
@@ -153,7 +157,7 @@ std::string plan_toml(const SweepPlan& plan) {
     return out + "]";
   };
   std::string out = "# The runs of a sweep (satsim sweep); read by satsim merge.\nname = " + config::toml_basic_string(plan.name) +
-                    "\naxes = " + list(plan.axes) + "\npaired = " + list(plan.paired) +
+                    "\nmode = " + config::toml_basic_string(plan.mode) + "\naxes = " + list(plan.axes) + "\npaired = " + list(plan.paired) +
                     "\nseeds = " + std::to_string(plan.seeds) +
                     "\nshow_replicate = " + (plan.show_replicate ? "true" : "false") + "\n";
   for (const auto& r : plan.runs)
@@ -183,6 +187,8 @@ SweepPlan read_plan_toml(std::string_view text, const std::string& file) {
   };
   SweepPlan plan;
   plan.name = root["name"].value_or(std::string());
+  plan.mode = root["mode"].value_or(std::string("gridworld"));  // plans before car-following sweeps had none
+  if (plan.mode != "gridworld" && plan.mode != kFollowingMode) plan_error(file, "unknown mode '" + plan.mode + "'");
   plan.axes = strings(root.get("axes"), "axes");
   plan.paired = strings(root.get("paired"), "paired");
   plan.seeds = static_cast<int>(root["seeds"].value_or(std::int64_t{1}));

@@ -11,13 +11,16 @@
 // where base_seed is the base scenario's seed (after [set]) and `coordinates` is the
 // text "key=value\n" of every axis not listed in `paired`, in axis order. Runs that
 // differ only in paired axes (by default the algorithm) therefore meet the same worlds
-// and learner seeds, which makes paired comparisons possible.
+// and learner seeds, which makes paired comparisons possible. By default `paired` is
+// the algorithm axes of a gridworld sweep and every axis of a car-following sweep (its
+// configurations then share seeds: common random numbers, sweep_following.h).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "config/gridworld_scenario.h"
+#include "config/scenario.h"
 #include "config/toml_reader.h"
 #include "runner/sweep_file.h"
 
@@ -34,6 +37,7 @@ struct SweepRun {
 
 struct SweepPlan {
   std::string name;
+  std::string mode = "gridworld";   // the base scenario's mode: "gridworld" or "car_following"
   std::vector<std::string> axes;    // axis keys
   std::vector<std::string> paired;  // the subset of axes that share seeds
   int seeds = 1;
@@ -43,6 +47,10 @@ struct SweepPlan {
 
 // Expands the sweep (reads the base scenario once for its seed). Throws InputError.
 SweepPlan expand_sweep(const SweepSpec& spec);
+
+// The scenario of one run (the base with the run's overrides). Errors that come from
+// an axis or a [set] value are located at it in the sweep file and name the run.
+config::LoadedScenario load_sweep_run(const SweepSpec& spec, const SweepRun& run);
 
 // Loads the scenario of every run, so that a bad override fails before anything runs.
 // Errors that come from an axis or a [set] value are located at it in the sweep file

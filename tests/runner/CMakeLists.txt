@@ -30,3 +30,10 @@ satsim_add_test(checkpoint_test SOURCES checkpoint_file_test.cpp gridworld_check
 satsim_add_test(resume_cli_test SOURCES resume_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(resume_cli_test PRIVATE SATSIM_EXE="$<TARGET_FILE:satsim>")
 add_dependencies(resume_cli_test satsim)
+# Car-following sweeps: defaults, shards and threads give the same bytes, the report by hand, located errors.
+satsim_add_test(sweep_following_test SOURCES sweep_following_test.cpp LIBS satsim_runner)
+target_link_libraries(sweep_following_test PRIVATE nlohmann_json::nlohmann_json)
+# `satsim sweep` on a car-following sweep with a bad axis key: one line, exit 2, nothing written.
+add_test(NAME satsim_sweep_following_cli
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/sweep_following_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_following_cli)

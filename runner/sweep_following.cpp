@@ -1,0 +1,321 @@
+#include "runner/sweep_following.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario.h"
+#include "core/atomic_file.h"
+#include "core/rng.h"
+#include "runner/following_outputs.h"
+#include "runner/gridworld_outputs.h"
+#include "runner/statistics.h"
+#include "runner/sweep_pool.h"
+#include "runner/wilcoxon.h"
+
+namespace satsim::runner {
+namespace {
+
+constexpr const char* kMetricsFile = "sweep_following.csv";
+constexpr std::size_t kMetricCount = std::size(kFollowingSweepMetrics);
+
+std::string metrics_header() {
+  std::string out;
+  for (const char* m : kFollowingSweepMetrics) (out += out.empty() ? "" : ",") += m;
+  return out;
+}
+
+bool names_key(const SweepSpec& spec, const std::string& key) {
+  return std::any_of(spec.settings.begin(), spec.settings.end(), [&](const SweepSetting& s) { return s.key == key; }) ||
+         std::any_of(spec.axes.begin(), spec.axes.end(), [&](const SweepAxis& a) { return a.key == key; });
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+// The one data row of a run's sweep_following.csv; an empty field is an undefined metric.
+std::vector<std::optional<double>> read_metrics(const std::filesystem::path& run_dir) {
+  const auto path = run_dir / kMetricsFile;
+  const std::string text = read_file(path);
+  const auto eol = text.find('\n');
+  if (eol == std::string::npos || text.substr(0, eol) != metrics_header())
+    throw InputError({path.string(), 1, 1}, "", "not a car-following sweep metrics file (expected the header " +
+                                                    metrics_header() + ")");
+  std::string row = text.substr(eol + 1);
+  if (!row.empty() && row.back() == '\n') row.pop_back();
+  const auto fields = split_fields(row);
+  if (fields.size() != kMetricCount || row.find('\n') != std::string::npos)
+    throw InputError({path.string(), 2, 1}, "", "expected one row of " + std::to_string(kMetricCount) + " fields");
+  std::vector<std::optional<double>> out;
+  for (const auto& f : fields) {
+    if (f.empty()) {
+      out.emplace_back();
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(f.c_str(), &end);
+    if (end != f.c_str() + f.size()) throw InputError({path.string(), 2, 1}, "", "not a number: '" + f + "'");
+    out.emplace_back(v);
+  }
+  return out;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string interval(const SampleSummary& s) {
+  if (s.n < 2) return "–";
+  return num(s.mean - s.ci95) + " … " + num(s.mean + s.ci95);
+}
+
+// The runs of one configuration (or of one arm of a paired group), in plan order.
+struct Runs {
+  std::vector<std::size_t> index;
+};
+
+}  // namespace
+
+void apply_following_defaults(const SweepSpec& spec, std::vector<config::Override>& fixed,
+                              std::vector<std::string>& paired) {
+  if (!names_key(spec, "output.segment_logs")) fixed.insert(fixed.begin(), {"output.segment_logs", "false"});
+  if (!spec.paired_given) {
+    paired.clear();
+    for (const auto& a : spec.axes)
+      if (a.key != "seed") paired.push_back(a.key);
+  }
+}
+
+std::vector<config::FollowingScenario> load_following_sweep_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
+  std::vector<config::FollowingScenario> out;
+  out.reserve(plan.runs.size());
+  for (const auto& run : plan.runs) {
+    auto loaded = load_sweep_run(spec, run);
+    auto* s = std::get_if<config::FollowingScenario>(&loaded.spec);
+    if (s == nullptr) throw InputError({spec.file, 0, 0}, "base", "is not a car-following scenario");
+    try {
+      (void)following_population(*s);  // as satsim validate: the population must be drawable
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError({spec.file, 0, 0}, "base", std::string(e.what()) + " (run " + run.id + ")");
+    }
+    out.push_back(std::move(*s));
+  }
+  return out;
+}
+
+std::string following_run_marker(const SweepRun& run, const config::FollowingScenario& scenario) {
+  const std::string effective = config::effective_scenario_toml(config::ScenarioSpec(scenario));
+  return "run = \"" + run.id + "\"\nscenario = \"" + hex64(fnv1a64(effective)) + "\"\n";
+}
+
+std::string sweep_following_csv(const std::string& summary_json) {
+  const auto j = nlohmann::json::parse(summary_json);
+  std::string row;
+  for (const char* m : kFollowingSweepMetrics) {
+    if (m != kFollowingSweepMetrics[0]) row += ',';
+    const auto it = j.find(m);
+    if (it == j.end() || it->is_null()) continue;
+    if (it->is_number_unsigned())
+      row += std::to_string(it->get<std::uint64_t>());
+    else if (it->is_number_integer())
+      row += std::to_string(it->get<std::int64_t>());
+    else
+      row += csv_number(it->get<double>());
+  }
+  return metrics_header() + "\n" + row + "\n";
+}
+
+SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config::FollowingScenario>& scenarios,
+                                 const std::filesystem::path& dir, const SweepRunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(dir / "runs");
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+
+  SweepSummary summary;
+  std::vector<std::size_t> pending;
+  std::vector<std::string> markers(plan.runs.size());
+  for (const auto& run : plan.runs) {
+    if (!options.shard.contains(run.index)) continue;
+    ++summary.in_shard;
+    markers[run.index] = following_run_marker(run, scenarios[run.index]);
+    if (run_finished(dir / "runs" / run.id, markers[run.index]))
+      ++summary.skipped;
+    else
+      pending.push_back(run.index);
+  }
+
+  std::atomic<std::uint64_t> steps{0};
+  run_sweep_jobs(
+      pending.size(), options.threads,
+      [&](std::size_t k, int threads) {
+        const std::size_t i = pending[k];
+        FollowingOptions fo;
+        fo.threads = threads;
+        const FollowingResult r = run_following(scenarios[i], fo);
+        OutputSet files = following_outputs(scenarios[i], r);
+        files.add(kMetricsFile, sweep_following_csv(files.files().at("summary.json")));
+        const auto run_dir = dir / "runs" / plan.runs[i].id;
+        files.write_to(run_dir);
+        write_file_atomic(run_dir / "done", markers[i]);  // last: the run is complete
+        std::uint64_t n = r.training ? r.training->metrics.steps : 0;
+        for (const auto& sr : r.subjects) n += sr.haptic.steps + sr.passive.steps;
+        steps.fetch_add(n);
+      },
+      options.progress, start);
+  summary.ran = pending.size();
+  summary.env_steps = steps.load();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs) {
+  const auto seed_axis = std::find(plan.axes.begin(), plan.axes.end(), "seed") - plan.axes.begin();
+  auto is_seed = [&](std::size_t a) { return static_cast<std::ptrdiff_t>(a) == seed_axis; };
+  auto paired = [&](std::size_t a) {
+    return std::find(plan.paired.begin(), plan.paired.end(), plan.axes[a]) != plan.paired.end();
+  };
+
+  std::string csv = "index,id,replicate,seed";
+  for (const auto& a : plan.axes) (csv += ',') += csv_field(a);
+  csv += "," + metrics_header() + "\n";
+
+  std::vector<std::vector<std::optional<double>>> metrics;
+  // Configurations: the axis values but seed. Groups: the unpaired ones; arms: the paired ones.
+  std::vector<std::string> config_order, group_order;
+  std::map<std::string, Runs> configs;
+  std::map<std::string, std::vector<std::string>> group_arms;  // group -> arm keys in order
+  std::map<std::string, Runs> arms;                            // group + arm -> runs
+  for (const auto& run : plan.runs) {
+    metrics.push_back(read_metrics(run_dirs[run.index]));
+    const std::string text = read_file(run_dirs[run.index] / kMetricsFile);
+    csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
+           std::to_string(run.seed);
+    for (const auto& v : run.values) (csv += ',') += csv_field(v);
+    csv += "," + text.substr(text.find('\n') + 1);  // the row as the run wrote it
+
+    std::string config_key, group_key, arm_key;
+    for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+      if (is_seed(a)) continue;
+      config_key += run.values[a] + "\x1f";
+      (paired(a) ? arm_key : group_key) += run.values[a] + "\x1f";
+    }
+    if (!configs.count(config_key)) config_order.push_back(config_key);
+    configs[config_key].index.push_back(run.index);
+    if (!group_arms.count(group_key)) group_order.push_back(group_key);
+    const std::string gk = group_key + "\x1e" + arm_key;
+    if (!arms.count(gk)) group_arms[group_key].push_back(gk);
+    arms[gk].index.push_back(run.index);
+  }
+
+  std::vector<std::size_t> shown, shown_paired, shown_group;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    if (is_seed(a)) continue;
+    shown.push_back(a);
+    (paired(a) ? shown_paired : shown_group).push_back(a);
+  }
+
+  std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " car-following runs";
+  if (!plan.axes.empty()) {
+    md += " over";
+    for (const auto& a : plan.axes) md += " `" + a + "`" + (&a == &plan.axes.back() ? "" : ",");
+  }
+  md += "; " + std::to_string(plan.seeds) + " seed" + (plan.seeds == 1 ? "" : "s") + " per configuration";
+  if (!plan.paired.empty()) {
+    md += "; paired axes (shared seeds):";
+    for (const auto& p : plan.paired) md += " `" + p + "`";
+  }
+  md += ".\n\nA configuration is the runs that differ only by seed. Columns: the number of runs *n*, mean, sample "
+        "sd and the 95 % interval of the mean (Student t) of each metric across seeds (summary.json's definitions; "
+        "a metric a run leaves undefined, such as danger_reduction without passive danger, is not counted in *n*).\n\n"
+        "## Per configuration\n\n|";
+  for (std::size_t a : shown) md += " " + plan.axes[a] + " |";
+  md += " metric | n | mean | sd | 95 % interval |\n|";
+  for (std::size_t i = 0; i < shown.size() + 5; ++i) md += "---|";
+  md += "\n";
+  for (std::size_t m = 0; m < kMetricCount; ++m)
+    for (const auto& ck : config_order) {
+      std::vector<double> xs;
+      for (std::size_t i : configs[ck].index)
+        if (metrics[i][m]) xs.push_back(*metrics[i][m]);
+      const auto s = summarize(xs);
+      const auto& first = plan.runs[configs[ck].index.front()];
+      md += "|";
+      for (std::size_t a : shown) md += " " + first.values[a] + " |";
+      md += std::string(" ") + kFollowingSweepMetrics[m] + " | " + std::to_string(s.n) + " | " +
+            (s.n ? num(s.mean) : "–") + " | " + (s.n > 1 ? num(s.sd) : "–") + " | " + interval(s) + " |\n";
+    }
+
+  md += "\n## Paired comparisons\n\n";
+  std::string table = "|";
+  for (std::size_t a : shown_group) table += " " + plan.axes[a] + " |";
+  table += " difference | metric | n | mean Δ | sd | 95 % interval | Wilcoxon p |\n|";
+  for (std::size_t i = 0; i < shown_group.size() + 7; ++i) table += "---|";
+  table += "\n";
+  bool any = false;
+  for (const auto& g : group_order) {
+    const auto& keys = group_arms[g];
+    if (keys.size() < 2) continue;
+    const Runs& ref = arms[keys.front()];
+    std::map<std::uint64_t, std::size_t> ref_by_seed;
+    for (std::size_t i : ref.index) ref_by_seed.emplace(plan.runs[i].seed, i);
+    const SweepRun& ref_run = plan.runs[ref.index.front()];
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+      const Runs& arm = arms[keys[k]];
+      const SweepRun& arm_run = plan.runs[arm.index.front()];
+      std::string label;
+      for (std::size_t a : shown_paired)
+        if (arm_run.values[a] != ref_run.values[a])
+          label += (label.empty() ? "" : "; ") + plan.axes[a] + " " + ref_run.values[a] + " → " + arm_run.values[a];
+      for (std::size_t m = 0; m < kMetricCount; ++m) {
+        std::vector<double> xs, ys, ds;
+        for (std::size_t i : arm.index) {
+          const auto it = ref_by_seed.find(plan.runs[i].seed);
+          if (it == ref_by_seed.end() || !metrics[i][m] || !metrics[it->second][m]) continue;
+          xs.push_back(*metrics[i][m]);
+          ys.push_back(*metrics[it->second][m]);
+          ds.push_back(xs.back() - ys.back());
+        }
+        if (ds.empty()) continue;
+        any = true;
+        const auto d = summarize(ds);
+        const auto w = wilcoxon_signed_rank(xs, ys);
+        table += "|";
+        for (std::size_t a : shown_group) table += " " + arm_run.values[a] + " |";
+        table += " " + label + " | " + kFollowingSweepMetrics[m] + " | " + std::to_string(d.n) + " | " +
+                 num(d.mean) + " | " + (d.n > 1 ? num(d.sd) : "–") + " | " + interval(d) + " | " +
+                 num(w.p_two_sided) + " |\n";
+      }
+    }
+  }
+  md += any ? "Each configuration against the first of its group, on the runs that share a seed (Δ = configuration "
+              "− first). Wilcoxon: the two-sided signed-rank p across those seeds (exact up to " +
+                  std::to_string(kWilcoxonExactMax) + " pairs; 1 when every Δ is 0).\n\n" + table
+            : std::string("None: no two configurations share seeds (`paired` lists the axes whose values share them).\n");
+  return {csv, md};
+}
+
+}  // namespace satsim::runner
