@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -46,8 +48,13 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
-// The one data row of a run's sweep_following.csv; an empty field is an undefined metric.
-std::vector<std::optional<double>> read_metrics(const std::filesystem::path& run_dir) {
+struct RunMetrics {
+  std::string row;                          // the data line as the run wrote it, with its newline
+  std::vector<std::optional<double>> value; // per metric; empty: undefined in this run
+};
+
+// The one data row of a run's sweep_following.csv.
+RunMetrics read_metrics(const std::filesystem::path& run_dir) {
   const auto path = run_dir / kMetricsFile;
   const std::string text = read_file(path);
   const auto eol = text.find('\n');
@@ -59,16 +66,17 @@ std::vector<std::optional<double>> read_metrics(const std::filesystem::path& run
   const auto fields = split_fields(row);
   if (fields.size() != kMetricCount || row.find('\n') != std::string::npos)
     throw InputError({path.string(), 2, 1}, "", "expected one row of " + std::to_string(kMetricCount) + " fields");
-  std::vector<std::optional<double>> out;
+  RunMetrics out{row + "\n", {}};
   for (const auto& f : fields) {
     if (f.empty()) {
-      out.emplace_back();
+      out.value.emplace_back();
       continue;
     }
-    char* end = nullptr;
-    const double v = std::strtod(f.c_str(), &end);
-    if (end != f.c_str() + f.size()) throw InputError({path.string(), 2, 1}, "", "not a number: '" + f + "'");
-    out.emplace_back(v);
+    double v = 0;
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (r.ec != std::errc() || r.ptr != f.data() + f.size())
+      throw InputError({path.string(), 2, 1}, "", "not a number: '" + f + "'");
+    out.value.emplace_back(v);
   }
   return out;
 }
@@ -91,11 +99,6 @@ std::string interval(const SampleSummary& s) {
   return num(s.mean - s.ci95) + " … " + num(s.mean + s.ci95);
 }
 
-// The runs of one configuration (or of one arm of a paired group), in plan order.
-struct Runs {
-  std::vector<std::size_t> index;
-};
-
 }  // namespace
 
 void apply_following_defaults(const SweepSpec& spec, std::vector<config::Override>& fixed,
@@ -117,10 +120,8 @@ std::vector<config::FollowingScenario> load_following_sweep_scenarios(const Swee
     if (s == nullptr) throw InputError({spec.file, 0, 0}, "base", "is not a car-following scenario");
     try {
       (void)following_population(*s);  // as satsim validate: the population must be drawable
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw InputError({spec.file, 0, 0}, "base", std::string(e.what()) + " (run " + run.id + ")");
+    } catch (const std::invalid_argument& e) {  // draw_population's range checks, naming the key
+      throw InputError({spec.file, 0, 0}, "", std::string(e.what()) + " (run " + run.id + ")");
     }
     out.push_back(std::move(*s));
   }
@@ -206,16 +207,16 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   std::vector<std::vector<std::optional<double>>> metrics;
   // Configurations: the axis values but seed. Groups: the unpaired ones; arms: the paired ones.
   std::vector<std::string> config_order, group_order;
-  std::map<std::string, Runs> configs;
+  std::map<std::string, std::vector<std::size_t>> configs;    // configuration -> its runs, in plan order
   std::map<std::string, std::vector<std::string>> group_arms;  // group -> arm keys in order
-  std::map<std::string, Runs> arms;                            // group + arm -> runs
+  std::map<std::string, std::vector<std::size_t>> arms;        // group + arm -> runs
   for (const auto& run : plan.runs) {
-    metrics.push_back(read_metrics(run_dirs[run.index]));
-    const std::string text = read_file(run_dirs[run.index] / kMetricsFile);
+    RunMetrics m = read_metrics(run_dirs[run.index]);
     csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
            std::to_string(run.seed);
     for (const auto& v : run.values) (csv += ',') += csv_field(v);
-    csv += "," + text.substr(text.find('\n') + 1);  // the row as the run wrote it
+    csv += "," + m.row;
+    metrics.push_back(std::move(m.value));
 
     std::string config_key, group_key, arm_key;
     for (std::size_t a = 0; a < plan.axes.size(); ++a) {
@@ -224,11 +225,11 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
       (paired(a) ? arm_key : group_key) += run.values[a] + "\x1f";
     }
     if (!configs.count(config_key)) config_order.push_back(config_key);
-    configs[config_key].index.push_back(run.index);
+    configs[config_key].push_back(run.index);
     if (!group_arms.count(group_key)) group_order.push_back(group_key);
     const std::string gk = group_key + "\x1e" + arm_key;
     if (!arms.count(gk)) group_arms[group_key].push_back(gk);
-    arms[gk].index.push_back(run.index);
+    arms[gk].push_back(run.index);
   }
 
   std::vector<std::size_t> shown, shown_paired, shown_group;
@@ -259,10 +260,10 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   for (std::size_t m = 0; m < kMetricCount; ++m)
     for (const auto& ck : config_order) {
       std::vector<double> xs;
-      for (std::size_t i : configs[ck].index)
+      for (std::size_t i : configs[ck])
         if (metrics[i][m]) xs.push_back(*metrics[i][m]);
       const auto s = summarize(xs);
-      const auto& first = plan.runs[configs[ck].index.front()];
+      const auto& first = plan.runs[configs[ck].front()];
       md += "|";
       for (std::size_t a : shown) md += " " + first.values[a] + " |";
       md += std::string(" ") + kFollowingSweepMetrics[m] + " | " + std::to_string(s.n) + " | " +
@@ -279,20 +280,20 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   for (const auto& g : group_order) {
     const auto& keys = group_arms[g];
     if (keys.size() < 2) continue;
-    const Runs& ref = arms[keys.front()];
+    const auto& ref = arms[keys.front()];
     std::map<std::uint64_t, std::size_t> ref_by_seed;
-    for (std::size_t i : ref.index) ref_by_seed.emplace(plan.runs[i].seed, i);
-    const SweepRun& ref_run = plan.runs[ref.index.front()];
+    for (std::size_t i : ref) ref_by_seed.emplace(plan.runs[i].seed, i);
+    const SweepRun& ref_run = plan.runs[ref.front()];
     for (std::size_t k = 1; k < keys.size(); ++k) {
-      const Runs& arm = arms[keys[k]];
-      const SweepRun& arm_run = plan.runs[arm.index.front()];
+      const auto& arm = arms[keys[k]];
+      const SweepRun& arm_run = plan.runs[arm.front()];
       std::string label;
       for (std::size_t a : shown_paired)
         if (arm_run.values[a] != ref_run.values[a])
           label += (label.empty() ? "" : "; ") + plan.axes[a] + " " + ref_run.values[a] + " → " + arm_run.values[a];
       for (std::size_t m = 0; m < kMetricCount; ++m) {
         std::vector<double> xs, ys, ds;
-        for (std::size_t i : arm.index) {
+        for (std::size_t i : arm) {
           const auto it = ref_by_seed.find(plan.runs[i].seed);
           if (it == ref_by_seed.end() || !metrics[i][m] || !metrics[it->second][m]) continue;
           xs.push_back(*metrics[i][m]);
@@ -314,6 +315,8 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   md += any ? "Each configuration against the first of its group, on the runs that share a seed (Δ = configuration "
               "− first). Wilcoxon: the two-sided signed-rank p across those seeds (exact up to " +
                   std::to_string(kWilcoxonExactMax) + " pairs; 1 when every Δ is 0).\n\n" + table
+        : config_order.size() < 2
+            ? std::string("None: the sweep has one configuration.\n")
             : std::string("None: no two configurations share seeds (`paired` lists the axes whose values share them).\n");
   return {csv, md};
 }
