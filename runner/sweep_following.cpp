@@ -193,23 +193,126 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
   return summary;
 }
 
-SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs) {
-  const auto seed_axis = std::find(plan.axes.begin(), plan.axes.end(), "seed") - plan.axes.begin();
-  auto is_seed = [&](std::size_t a) { return static_cast<std::ptrdiff_t>(a) == seed_axis; };
-  auto paired = [&](std::size_t a) {
-    return std::find(plan.paired.begin(), plan.paired.end(), plan.axes[a]) != plan.paired.end();
-  };
+namespace {
 
+// The runs of a sweep grouped for the report. A configuration is the axis values but
+// seed; a group is the unpaired axes' values, an arm within it the paired axes' values.
+struct Grouping {
+  std::vector<std::size_t> shown, shown_paired, shown_group;  // axis indices (the seed axis aside)
+  std::vector<std::vector<std::size_t>> configs;              // runs per configuration, both in plan order
+  std::vector<std::vector<std::vector<std::size_t>>> groups;  // per group, per arm, its runs
+};
+
+Grouping group_runs(const SweepPlan& plan) {
+  Grouping g;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    if (plan.axes[a] == "seed") continue;
+    g.shown.push_back(a);
+    const bool paired = std::find(plan.paired.begin(), plan.paired.end(), plan.axes[a]) != plan.paired.end();
+    (paired ? g.shown_paired : g.shown_group).push_back(a);
+  }
+  auto key = [&](const SweepRun& r, const std::vector<std::size_t>& axes) {
+    std::string k;
+    for (std::size_t a : axes) k += r.values[a] + "\x1f";
+    return k;
+  };
+  std::map<std::string, std::size_t> config_at, group_at;
+  std::vector<std::map<std::string, std::size_t>> arm_at;
+  for (const auto& run : plan.runs) {
+    const auto [c, new_config] = config_at.try_emplace(key(run, g.shown), g.configs.size());
+    if (new_config) g.configs.emplace_back();
+    g.configs[c->second].push_back(run.index);
+    const auto [gi, new_group] = group_at.try_emplace(key(run, g.shown_group), g.groups.size());
+    if (new_group) {
+      g.groups.emplace_back();
+      arm_at.emplace_back();
+    }
+    auto& arms = g.groups[gi->second];
+    const auto [ai, new_arm] = arm_at[gi->second].try_emplace(key(run, g.shown_paired), arms.size());
+    if (new_arm) arms.emplace_back();
+    arms[ai->second].push_back(run.index);
+  }
+  return g;
+}
+
+using Metrics = std::vector<std::vector<std::optional<double>>>;  // per run, per metric
+
+std::string configuration_table(const SweepPlan& plan, const Grouping& g, const Metrics& metrics) {
+  std::string md = "|";
+  for (std::size_t a : g.shown) md += " " + plan.axes[a] + " |";
+  md += " metric | n | mean | sd | 95 % interval |\n|";
+  for (std::size_t i = 0; i < g.shown.size() + 5; ++i) md += "---|";
+  md += "\n";
+  for (std::size_t m = 0; m < kMetricCount; ++m)
+    for (const auto& runs : g.configs) {
+      std::vector<double> xs;
+      for (std::size_t i : runs)
+        if (metrics[i][m]) xs.push_back(*metrics[i][m]);
+      const auto s = summarize(xs);
+      md += "|";
+      for (std::size_t a : g.shown) md += " " + plan.runs[runs.front()].values[a] + " |";
+      md += std::string(" ") + kFollowingSweepMetrics[m] + " | " + std::to_string(s.n) + " | " +
+            (s.n ? num(s.mean) : "–") + " | " + (s.n > 1 ? num(s.sd) : "–") + " | " + interval(s) + " |\n";
+    }
+  return md;
+}
+
+// Rows of one arm against its group's first arm, on the seeds both ran; empty if none.
+std::string comparison_rows(const SweepPlan& plan, const Grouping& g, const Metrics& metrics,
+                            const std::vector<std::size_t>& ref, const std::vector<std::size_t>& arm) {
+  std::map<std::uint64_t, std::size_t> ref_by_seed;
+  for (std::size_t i : ref) ref_by_seed.emplace(plan.runs[i].seed, i);
+  const SweepRun& ref_run = plan.runs[ref.front()];
+  const SweepRun& arm_run = plan.runs[arm.front()];
+  std::string label;  // only the paired axes that differ
+  for (std::size_t a : g.shown_paired)
+    if (arm_run.values[a] != ref_run.values[a])
+      label += (label.empty() ? "" : "; ") + plan.axes[a] + " " + ref_run.values[a] + " → " + arm_run.values[a];
+  std::string rows;
+  for (std::size_t m = 0; m < kMetricCount; ++m) {
+    std::vector<double> xs, ys, ds;
+    for (std::size_t i : arm) {
+      const auto it = ref_by_seed.find(plan.runs[i].seed);
+      if (it == ref_by_seed.end() || !metrics[i][m] || !metrics[it->second][m]) continue;
+      xs.push_back(*metrics[i][m]);
+      ys.push_back(*metrics[it->second][m]);
+      ds.push_back(xs.back() - ys.back());
+    }
+    if (ds.empty()) continue;
+    const auto d = summarize(ds);
+    const auto w = wilcoxon_signed_rank(xs, ys);
+    rows += "|";
+    for (std::size_t a : g.shown_group) rows += " " + arm_run.values[a] + " |";
+    rows += " " + label + " | " + kFollowingSweepMetrics[m] + " | " + std::to_string(d.n) + " | " + num(d.mean) +
+            " | " + (d.n > 1 ? num(d.sd) : "–") + " | " + interval(d) + " | " + num(w.p_two_sided) + " |\n";
+  }
+  return rows;
+}
+
+std::string paired_section(const SweepPlan& plan, const Grouping& g, const Metrics& metrics) {
+  std::string rows;
+  for (const auto& arms : g.groups)
+    for (std::size_t k = 1; k < arms.size(); ++k) rows += comparison_rows(plan, g, metrics, arms.front(), arms[k]);
+  if (rows.empty())
+    return g.configs.size() < 2
+               ? "None: the sweep has one configuration.\n"
+               : "None: no two configurations share seeds (`paired` lists the axes whose values share them).\n";
+  std::string md = "Each configuration against the first of its group, on the runs that share a seed (Δ = "
+                   "configuration − first). Wilcoxon: the two-sided signed-rank p across those seeds (exact up to " +
+                   std::to_string(kWilcoxonExactMax) + " pairs; 1 when every Δ is 0).\n\n|";
+  for (std::size_t a : g.shown_group) md += " " + plan.axes[a] + " |";
+  md += " difference | metric | n | mean Δ | sd | 95 % interval | Wilcoxon p |\n|";
+  for (std::size_t i = 0; i < g.shown_group.size() + 7; ++i) md += "---|";
+  return md + "\n" + rows;
+}
+
+}  // namespace
+
+SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs) {
   std::string csv = "index,id,replicate,seed";
   for (const auto& a : plan.axes) (csv += ',') += csv_field(a);
   csv += "," + metrics_header() + "\n";
-
-  std::vector<std::vector<std::optional<double>>> metrics;
-  // Configurations: the axis values but seed. Groups: the unpaired ones; arms: the paired ones.
-  std::vector<std::string> config_order, group_order;
-  std::map<std::string, std::vector<std::size_t>> configs;    // configuration -> its runs, in plan order
-  std::map<std::string, std::vector<std::string>> group_arms;  // group -> arm keys in order
-  std::map<std::string, std::vector<std::size_t>> arms;        // group + arm -> runs
+  Metrics metrics;
   for (const auto& run : plan.runs) {
     RunMetrics m = read_metrics(run_dirs[run.index]);
     csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
@@ -217,28 +320,9 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
     for (const auto& v : run.values) (csv += ',') += csv_field(v);
     csv += "," + m.row;
     metrics.push_back(std::move(m.value));
-
-    std::string config_key, group_key, arm_key;
-    for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-      if (is_seed(a)) continue;
-      config_key += run.values[a] + "\x1f";
-      (paired(a) ? arm_key : group_key) += run.values[a] + "\x1f";
-    }
-    if (!configs.count(config_key)) config_order.push_back(config_key);
-    configs[config_key].push_back(run.index);
-    if (!group_arms.count(group_key)) group_order.push_back(group_key);
-    const std::string gk = group_key + "\x1e" + arm_key;
-    if (!arms.count(gk)) group_arms[group_key].push_back(gk);
-    arms[gk].push_back(run.index);
   }
 
-  std::vector<std::size_t> shown, shown_paired, shown_group;
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-    if (is_seed(a)) continue;
-    shown.push_back(a);
-    (paired(a) ? shown_paired : shown_group).push_back(a);
-  }
-
+  const Grouping g = group_runs(plan);
   std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " car-following runs";
   if (!plan.axes.empty()) {
     md += " over";
@@ -252,72 +336,8 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   md += ".\n\nA configuration is the runs that differ only by seed. Columns: the number of runs *n*, mean, sample "
         "sd and the 95 % interval of the mean (Student t) of each metric across seeds (summary.json's definitions; "
         "a metric a run leaves undefined, such as danger_reduction without passive danger, is not counted in *n*).\n\n"
-        "## Per configuration\n\n|";
-  for (std::size_t a : shown) md += " " + plan.axes[a] + " |";
-  md += " metric | n | mean | sd | 95 % interval |\n|";
-  for (std::size_t i = 0; i < shown.size() + 5; ++i) md += "---|";
-  md += "\n";
-  for (std::size_t m = 0; m < kMetricCount; ++m)
-    for (const auto& ck : config_order) {
-      std::vector<double> xs;
-      for (std::size_t i : configs[ck])
-        if (metrics[i][m]) xs.push_back(*metrics[i][m]);
-      const auto s = summarize(xs);
-      const auto& first = plan.runs[configs[ck].front()];
-      md += "|";
-      for (std::size_t a : shown) md += " " + first.values[a] + " |";
-      md += std::string(" ") + kFollowingSweepMetrics[m] + " | " + std::to_string(s.n) + " | " +
-            (s.n ? num(s.mean) : "–") + " | " + (s.n > 1 ? num(s.sd) : "–") + " | " + interval(s) + " |\n";
-    }
-
-  md += "\n## Paired comparisons\n\n";
-  std::string table = "|";
-  for (std::size_t a : shown_group) table += " " + plan.axes[a] + " |";
-  table += " difference | metric | n | mean Δ | sd | 95 % interval | Wilcoxon p |\n|";
-  for (std::size_t i = 0; i < shown_group.size() + 7; ++i) table += "---|";
-  table += "\n";
-  bool any = false;
-  for (const auto& g : group_order) {
-    const auto& keys = group_arms[g];
-    if (keys.size() < 2) continue;
-    const auto& ref = arms[keys.front()];
-    std::map<std::uint64_t, std::size_t> ref_by_seed;
-    for (std::size_t i : ref) ref_by_seed.emplace(plan.runs[i].seed, i);
-    const SweepRun& ref_run = plan.runs[ref.front()];
-    for (std::size_t k = 1; k < keys.size(); ++k) {
-      const auto& arm = arms[keys[k]];
-      const SweepRun& arm_run = plan.runs[arm.front()];
-      std::string label;
-      for (std::size_t a : shown_paired)
-        if (arm_run.values[a] != ref_run.values[a])
-          label += (label.empty() ? "" : "; ") + plan.axes[a] + " " + ref_run.values[a] + " → " + arm_run.values[a];
-      for (std::size_t m = 0; m < kMetricCount; ++m) {
-        std::vector<double> xs, ys, ds;
-        for (std::size_t i : arm) {
-          const auto it = ref_by_seed.find(plan.runs[i].seed);
-          if (it == ref_by_seed.end() || !metrics[i][m] || !metrics[it->second][m]) continue;
-          xs.push_back(*metrics[i][m]);
-          ys.push_back(*metrics[it->second][m]);
-          ds.push_back(xs.back() - ys.back());
-        }
-        if (ds.empty()) continue;
-        any = true;
-        const auto d = summarize(ds);
-        const auto w = wilcoxon_signed_rank(xs, ys);
-        table += "|";
-        for (std::size_t a : shown_group) table += " " + arm_run.values[a] + " |";
-        table += " " + label + " | " + kFollowingSweepMetrics[m] + " | " + std::to_string(d.n) + " | " +
-                 num(d.mean) + " | " + (d.n > 1 ? num(d.sd) : "–") + " | " + interval(d) + " | " +
-                 num(w.p_two_sided) + " |\n";
-      }
-    }
-  }
-  md += any ? "Each configuration against the first of its group, on the runs that share a seed (Δ = configuration "
-              "− first). Wilcoxon: the two-sided signed-rank p across those seeds (exact up to " +
-                  std::to_string(kWilcoxonExactMax) + " pairs; 1 when every Δ is 0).\n\n" + table
-        : config_order.size() < 2
-            ? std::string("None: the sweep has one configuration.\n")
-            : std::string("None: no two configurations share seeds (`paired` lists the axes whose values share them).\n");
+        "## Per configuration\n\n" +
+        configuration_table(plan, g, metrics) + "\n## Paired comparisons\n\n" + paired_section(plan, g, metrics);
   return {csv, md};
 }
 

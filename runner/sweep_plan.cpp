@@ -130,7 +130,8 @@ std::vector<config::GridScenario> load_sweep_scenarios(const SweepSpec& spec, co
   for (const auto& run : plan.runs) {
     auto loaded = load_sweep_run(spec, run);
     auto* grid = std::get_if<config::GridScenario>(&loaded.spec);
-    if (grid == nullptr) throw InputError({spec.file, 0, 0}, "base", "is not a gridworld scenario (see sweep_following.h)");
+    if (grid == nullptr)
+      throw InputError({spec.file, 0, 0}, "base", "is not a gridworld scenario (see sweep_following.h)");
     out.push_back(std::move(*grid));
   }
   return out;
@@ -157,7 +158,8 @@ std::string plan_toml(const SweepPlan& plan) {
     return out + "]";
   };
   std::string out = "# The runs of a sweep (satsim sweep); read by satsim merge.\nname = " + config::toml_basic_string(plan.name) +
-                    "\nmode = " + config::toml_basic_string(plan.mode) + "\naxes = " + list(plan.axes) + "\npaired = " + list(plan.paired) +
+                    "\nmode = " + config::toml_basic_string(plan.mode) +
+                    "\naxes = " + list(plan.axes) + "\npaired = " + list(plan.paired) +
                     "\nseeds = " + std::to_string(plan.seeds) +
                     "\nshow_replicate = " + (plan.show_replicate ? "true" : "false") + "\n";
   for (const auto& r : plan.runs)

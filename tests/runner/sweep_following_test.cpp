@@ -205,6 +205,19 @@ TEST(FollowingSweep, MetricsRowFromTheSummary) {
   EXPECT_EQ(csv.substr(csv.find('\n') + 1), "0.25,0.1,,1,3,0,12,1.5,2,0.3333333333333333,1e-07,0.5,4,\n");
 }
 
+// A finished run's folder with a hand-made metrics row: danger_fraction_haptic and
+// danger_reduction as given, the others fixed.
+void write_hand_run(const fs::path& dir, const SweepRun& r, double haptic, const std::string& reduction) {
+  const fs::path d = dir / "runs" / r.id;
+  fs::create_directories(d);
+  write_file_atomic(d / "sweep_following.csv",
+                    "danger_fraction_haptic,danger_fraction_passive,danger_reduction,wilcoxon_p,subjects_better,"
+                    "collisions_haptic,collisions_passive,workload_haptic,workload_passive,reversal_rate_haptic,"
+                    "reversal_rate_passive,haptic_on_fraction,policy_force_states,train_penalised_decisions\n" +
+                        csv_number(haptic) + ",0.4," + reduction + ",1,1,0,0,1,1,1,1,0.5,7,9\n");
+  write_file_atomic(d / "done", "x");
+}
+
 // Hand-made runs: one paired axis of two values on three shared seeds.
 TEST(FollowingSweepMerge, StatisticsAndPairedDifferencesByHand) {
   const fs::path dir = fresh_dir("hand");
@@ -223,15 +236,7 @@ TEST(FollowingSweepMerge, StatisticsAndPairedDifferencesByHand) {
     r.seed = 100 + i % 3;
     r.values = {i < 3 ? "0.95" : "0.5"};
     plan.runs.push_back(r);
-    const fs::path d = dir / "runs" / r.id;
-    fs::create_directories(d);
-    const std::string reduction = i == 4 ? "" : "0.5";  // undefined in one run
-    write_file_atomic(d / "sweep_following.csv",
-                      "danger_fraction_haptic,danger_fraction_passive,danger_reduction,wilcoxon_p,subjects_better,"
-                          "collisions_haptic,collisions_passive,workload_haptic,workload_passive,reversal_rate_haptic,"
-                          "reversal_rate_passive,haptic_on_fraction,policy_force_states,train_penalised_decisions\n" +
-                          csv_number(haptic[i / 3][i % 3]) + ",0.4," + reduction + ",1,1,0,0,1,1,1,1,0.5,7,9\n");
-    write_file_atomic(d / "done", "x");
+    write_hand_run(dir, r, haptic[i / 3][i % 3], i == 4 ? "" : "0.5");  // danger_reduction undefined in one run
   }
   fs::create_directories(dir);
   write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
@@ -258,6 +263,44 @@ TEST(FollowingSweepMerge, StatisticsAndPairedDifferencesByHand) {
   const std::size_t row1 = t.results_csv.find('\n') + 1;
   EXPECT_EQ(t.results_csv.substr(row1, t.results_csv.find('\n', row1) + 1 - row1),
             "0,r0000-00000000,0,100,0.95,0.1,0.4,0.5,1,1,0,0,1,1,1,1,0.5,7,9\n");
+}
+
+// Hand-made runs: an unpaired axis (gamma) makes groups; the paired one (forces) is
+// compared within each group only, on that group's seeds.
+TEST(FollowingSweepMerge, ComparisonsStayWithinTheUnpairedAxesValues) {
+  const fs::path dir = fresh_dir("groups");
+  SweepPlan plan;
+  plan.name = "groups";
+  plan.mode = kFollowingMode;
+  plan.axes = {"learner.gamma", "pedal.haptic_forces_N"};
+  plan.paired = {"pedal.haptic_forces_N"};
+  plan.seeds = 2;
+  // gamma 0.95: forces A {0.1, 0.3}, B {0.2, 0.6}; gamma 0.5: all 0.5.
+  const double haptic[8] = {0.1, 0.3, 0.2, 0.6, 0.5, 0.5, 0.5, 0.5};
+  for (std::size_t i = 0; i < 8; ++i) {
+    SweepRun r;
+    r.index = i;
+    r.id = "r000" + std::to_string(i) + "-0000000" + std::to_string(i);
+    r.replicate = static_cast<int>(i % 2);
+    r.seed = (i < 4 ? 10 : 20) + i % 2;  // each gamma has its own seeds
+    r.values = {i < 4 ? "0.95" : "0.5", (i / 2) % 2 == 0 ? "[0, 10, 25]" : "[0, 5, 10]"};
+    plan.runs.push_back(r);
+    write_hand_run(dir, r, haptic[i], "0.5");
+  }
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+  const SweepTables t = merge_sweep({dir});
+  // Δ {0.1, 0.3}: mean 0.2, sd 0.1414, t(0.975, 1) = 12.71 -> ± 12.71 * 0.1414 / sqrt(2) = 1.271; both
+  // positive: exact p = 2 / 2^2 = 0.5.
+  EXPECT_NE(t.report_md.find("| 0.95 | pedal.haptic_forces_N [0, 10, 25] → [0, 5, 10] | danger_fraction_haptic | 2 | "
+                             "0.2 | 0.1414 | -1.071 … 1.471 | 0.5 |\n"),
+            std::string::npos)
+      << t.report_md;
+  EXPECT_NE(t.report_md.find("| 0.5 | pedal.haptic_forces_N [0, 10, 25] → [0, 5, 10] | danger_fraction_haptic | 2 | "
+                             "0 | 0 | 0 … 0 | 1 |\n"),
+            std::string::npos);
+  EXPECT_EQ(t.report_md.find("learner.gamma 0.95 → 0.5"), std::string::npos);  // groups are not compared
+  // Per configuration: four of them, gamma and forces both shown.
+  EXPECT_NE(t.report_md.find("| 0.95 | [0, 5, 10] | danger_fraction_haptic | 2 | 0.4 | 0.2828 |"), std::string::npos);
 }
 
 }  // namespace
