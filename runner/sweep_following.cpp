@@ -18,6 +18,7 @@
 #include "runner/gridworld_outputs.h"
 #include "runner/statistics.h"
 #include "runner/sweep_pool.h"
+#include "runner/sweep_results.h"
 #include "runner/wilcoxon.h"
 
 namespace satsim::runner {
@@ -37,37 +38,20 @@ bool names_key(const SweepSpec& spec, const std::string& key) {
          std::any_of(spec.axes.begin(), spec.axes.end(), [&](const SweepAxis& a) { return a.key == key; });
 }
 
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',')
-      out.emplace_back();
-    else
-      out.back() += c;
-  }
-  return out;
-}
-
 struct RunMetrics {
-  std::string row;                          // the data line as the run wrote it, with its newline
-  std::vector<std::optional<double>> value; // per metric; empty: undefined in this run
+  std::string row;                           // the data line as the run wrote it, with its newline
+  std::vector<std::optional<double>> value;  // per metric; empty: undefined in this run
 };
 
 // The one data row of a run's sweep_following.csv.
 RunMetrics read_metrics(const std::filesystem::path& run_dir) {
   const auto path = run_dir / kMetricsFile;
-  const std::string text = read_file(path);
-  const auto eol = text.find('\n');
-  if (eol == std::string::npos || text.substr(0, eol) != metrics_header())
-    throw InputError({path.string(), 1, 1}, "", "not a car-following sweep metrics file (expected the header " +
-                                                    metrics_header() + ")");
-  std::string row = text.substr(eol + 1);
-  if (!row.empty() && row.back() == '\n') row.pop_back();
-  const auto fields = split_fields(row);
-  if (fields.size() != kMetricCount || row.find('\n') != std::string::npos)
-    throw InputError({path.string(), 2, 1}, "", "expected one row of " + std::to_string(kMetricCount) + " fields");
-  RunMetrics out{row + "\n", {}};
-  for (const auto& f : fields) {
+  const auto rows = read_csv_rows(path, kMetricCount);
+  if (rows.size() != 1) throw InputError({path.string(), 0, 0}, "", "expected one row of metrics");
+  RunMetrics out;
+  for (const auto& f : rows.front()) {
+    if (!out.value.empty()) out.row += ',';
+    out.row += f;
     if (f.empty()) {
       out.value.emplace_back();
       continue;
@@ -78,6 +62,7 @@ RunMetrics read_metrics(const std::filesystem::path& run_dir) {
       throw InputError({path.string(), 2, 1}, "", "not a number: '" + f + "'");
     out.value.emplace_back(v);
   }
+  out.row += "\n";
   return out;
 }
 

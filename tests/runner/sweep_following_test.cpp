@@ -263,6 +263,7 @@ TEST(FollowingSweepMerge, StatisticsAndPairedDifferencesByHand) {
   const std::size_t row1 = t.results_csv.find('\n') + 1;
   EXPECT_EQ(t.results_csv.substr(row1, t.results_csv.find('\n', row1) + 1 - row1),
             "0,r0000-00000000,0,100,0.95,0.1,0.4,0.5,1,1,0,0,1,1,1,1,0.5,7,9\n");
+  EXPECT_NE(t.results_csv.find("\n4,r0004-00000004,1,101,0.5,0.4,0.4,,1,1,"), std::string::npos);  // undefined: empty
 }
 
 // Hand-made runs: an unpaired axis (gamma) makes groups; the paired one (forces) is
