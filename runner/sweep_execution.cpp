@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "runner/gridworld_outputs.h"
+#include "runner/sweep_pool.h"
 
 namespace satsim::runner {
 
@@ -84,22 +81,14 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
     offset += part.plan->runs.size();
   }
 
-  const int threads = std::max(1, options.threads);
-  const int workers = std::max(1, std::min(threads, static_cast<int>(pending.size())));
-  ExperimentOptions eo;
-  eo.threads = std::max(1, threads / workers);
-
-  std::atomic<std::size_t> next{0}, done{0};
   std::atomic<std::uint64_t> steps{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex m;
-  std::condition_variable cv;
-  auto worker = [&] {
-    for (std::size_t k; !failed.load() && (k = next.fetch_add(1)) < pending.size();) {
-      try {
+  run_sweep_jobs(
+      pending.size(), options.threads,
+      [&](std::size_t k, int threads) {
         const Pending& p = pending[k];
         const auto& scenario = (*p.part->scenarios)[p.index];
+        ExperimentOptions eo;
+        eo.threads = threads;
         const auto results = run_grid_experiment(scenario, eo);
         auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
@@ -108,31 +97,11 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         files.write_to(run_dir);
         write_file_atomic(run_dir / "done", p.marker);  // last: the run is complete
         for (const auto& r : results) steps.fetch_add(r.env_steps);
-      } catch (...) {
-        std::lock_guard lock(m);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-      }
-      done.fetch_add(1);
-      cv.notify_one();
-    }
-  };
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
-  {
-    std::unique_lock lock(m);
-    while (done.load() < pending.size() && !failed.load()) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      if (options.progress) options.progress({done.load(), pending.size(), elapsed()});
-    }
-  }
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
-  if (options.progress) options.progress({pending.size(), pending.size(), elapsed()});
+      },
+      options.progress, start);
   summary.ran = pending.size();
   summary.env_steps = steps.load();
-  summary.wall_s = elapsed();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 
