@@ -294,15 +294,18 @@ std::string paired_section(const SweepPlan& plan, const Grouping& g, const Metri
 }  // namespace
 
 SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs) {
+  // A seed axis is the seed column itself: not repeated (a CSV with two "seed" columns).
   std::string csv = "index,id,replicate,seed";
-  for (const auto& a : plan.axes) (csv += ',') += csv_field(a);
+  for (const auto& a : plan.axes)
+    if (a != "seed") (csv += ',') += csv_field(a);
   csv += "," + metrics_header() + "\n";
   Metrics metrics;
   for (const auto& run : plan.runs) {
     RunMetrics m = read_metrics(run_dirs[run.index]);
     csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
            std::to_string(run.seed);
-    for (const auto& v : run.values) (csv += ',') += csv_field(v);
+    for (std::size_t a = 0; a < run.values.size(); ++a)
+      if (plan.axes[a] != "seed") (csv += ',') += csv_field(run.values[a]);
     csv += "," + m.row;
     metrics.push_back(std::move(m.value));
   }

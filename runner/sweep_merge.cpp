@@ -76,8 +76,10 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   };
 
   // results.csv, and the units grouped by configuration and by paired group.
+  // A seed axis is the seed column itself: not repeated (a CSV with two "seed" columns).
   std::string csv = "index,id,replicate,seed";
-  for (const auto& a : plan.axes) (csv += ',') += csv_field(a);
+  for (const auto& a : plan.axes)
+    if (a != "seed") (csv += ',') += csv_field(a);
   csv += ",algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
          "worlds_converged,worlds,env_steps,capped_epochs\n";
   std::vector<std::string> config_order, group_order;
@@ -92,7 +94,8 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
     for (const auto& row : read_csv_rows(rd / "sweep_algorithms.csv", 9)) {
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
-      for (const auto& v : run.values) (csv += ',') += csv_field(v);
+      for (std::size_t a = 0; a < run.values.size(); ++a)
+        if (plan.axes[a] != "seed") (csv += ',') += csv_field(run.values[a]);
       for (const auto& f : row) (csv += ',') += f;
       csv += "\n";
     }

@@ -266,6 +266,31 @@ TEST(FollowingSweepMerge, StatisticsAndPairedDifferencesByHand) {
   EXPECT_NE(t.results_csv.find("\n4,r0004-00000004,1,101,0.5,0.4,0.4,,1,1,"), std::string::npos);  // undefined: empty
 }
 
+// A seed axis: the run's seed column is the axis, written once.
+TEST(FollowingSweepMerge, ASeedAxisIsTheSeedColumnOnly) {
+  const fs::path dir = fresh_dir("seed_axis");
+  SweepPlan plan;
+  plan.name = "seed axis";
+  plan.mode = kFollowingMode;
+  plan.axes = {"seed", "learner.gamma"};
+  plan.paired = {"learner.gamma"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    SweepRun r;
+    r.index = i;
+    r.id = "r000" + std::to_string(i) + "-0000000" + std::to_string(i);
+    r.seed = 1 + i;
+    r.values = {std::to_string(1 + i), "0.95"};
+    plan.runs.push_back(r);
+    write_hand_run(dir, r, 0.1, "0.5");
+  }
+  fs::create_directories(dir);
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+  const SweepTables t = merge_sweep({dir});
+  EXPECT_EQ(t.results_csv.rfind("index,id,replicate,seed,learner.gamma,danger_fraction_haptic,", 0), 0u)
+      << t.results_csv;
+  EXPECT_NE(t.results_csv.find("\n1,r0001-00000001,0,2,0.95,0.1,"), std::string::npos) << t.results_csv;
+}
+
 // Hand-made runs: an unpaired axis (gamma) makes groups; the paired one (forces) is
 // compared within each group only, on that group's seeds.
 TEST(FollowingSweepMerge, ComparisonsStayWithinTheUnpairedAxesValues) {
