@@ -16,6 +16,7 @@
 #include "core/rng.h"
 #include "runner/following_outputs.h"
 #include "runner/gridworld_outputs.h"
+#include "runner/report_text.h"
 #include "runner/statistics.h"
 #include "runner/sweep_pool.h"
 #include "runner/sweep_results.h"
@@ -66,18 +67,7 @@ RunMetrics read_metrics(const std::filesystem::path& run_dir) {
   return out;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return report_number(v); }
 
 std::string interval(const SampleSummary& s) {
   if (s.n < 2) return "–";

@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "runner/statistics.h"
+#include "runner/report_text.h"
 #include "runner/sweep_following.h"
 #include "runner/sweep_plan.h"
 #include "runner/sweep_results.h"
@@ -22,18 +23,7 @@ double number(const std::string& text, const std::filesystem::path& path) {
   return v;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return report_number(v); }
 
 // One world of one run, for one algorithm.
 struct Unit {
