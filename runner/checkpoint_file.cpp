@@ -45,7 +45,7 @@ void ByteWriter::text(std::string_view v) {
 void ByteWriter::f64s(std::span<const double> v) {
   u64(v.size());
   if constexpr (std::endian::native == std::endian::little) {  // the bytes are already the file's
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
   } else {
     for (double x : v) f64(x);
   }
@@ -88,7 +88,7 @@ std::string ByteReader::text() {
 std::vector<double> ByteReader::f64s() {
   std::vector<double> v(count(8));
   if constexpr (std::endian::native == std::endian::little) {
-    std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(double));
+    if (!v.empty()) std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(double));  // empty: data() may be null
     pos_ += v.size() * sizeof(double);
   } else {
     for (double& x : v) x = f64();
