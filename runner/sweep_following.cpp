@@ -67,11 +67,9 @@ RunMetrics read_metrics(const std::filesystem::path& run_dir) {
   return out;
 }
 
-std::string num(double v) { return report_number(v); }
-
 std::string interval(const SampleSummary& s) {
   if (s.n < 2) return "–";
-  return num(s.mean - s.ci95) + " … " + num(s.mean + s.ci95);
+  return report_number(s.mean - s.ci95) + " … " + report_number(s.mean + s.ci95);
 }
 
 }  // namespace
@@ -227,7 +225,8 @@ std::string configuration_table(const SweepPlan& plan, const Grouping& g, const 
       md += "|";
       for (std::size_t a : g.shown) md += " " + plan.runs[runs.front()].values[a] + " |";
       md += std::string(" ") + kFollowingSweepMetrics[m] + " | " + std::to_string(s.n) + " | " +
-            (s.n ? num(s.mean) : "–") + " | " + (s.n > 1 ? num(s.sd) : "–") + " | " + interval(s) + " |\n";
+            (s.n ? report_number(s.mean) : "–") + " | " + (s.n > 1 ? report_number(s.sd) : "–") + " | " +
+            interval(s) + " |\n";
     }
   return md;
 }
@@ -258,8 +257,9 @@ std::string comparison_rows(const SweepPlan& plan, const Grouping& g, const Metr
     const auto w = wilcoxon_signed_rank(xs, ys);
     rows += "|";
     for (std::size_t a : g.shown_group) rows += " " + arm_run.values[a] + " |";
-    rows += " " + label + " | " + kFollowingSweepMetrics[m] + " | " + std::to_string(d.n) + " | " + num(d.mean) +
-            " | " + (d.n > 1 ? num(d.sd) : "–") + " | " + interval(d) + " | " + num(w.p_two_sided) + " |\n";
+    rows += " " + label + " | " + kFollowingSweepMetrics[m] + " | " + std::to_string(d.n) + " | " +
+            report_number(d.mean) + " | " + (d.n > 1 ? report_number(d.sd) : "–") + " | " + interval(d) + " | " +
+            report_number(w.p_two_sided) + " |\n";
   }
   return rows;
 }

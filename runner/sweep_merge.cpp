@@ -23,8 +23,6 @@ double number(const std::string& text, const std::filesystem::path& path) {
   return v;
 }
 
-std::string num(double v) { return report_number(v); }
-
 // One world of one run, for one algorithm.
 struct Unit {
   std::uint64_t seed = 0;
@@ -39,7 +37,7 @@ struct Arm {
 
 std::string interval(const SampleSummary& s) {
   if (s.n == 0) return "–";
-  return num(s.mean - s.ci95) + " … " + num(s.mean + s.ci95);
+  return report_number(s.mean - s.ci95) + " … " + report_number(s.mean + s.ci95);
 }
 
 SampleSummary summary_of(const std::vector<Unit>& units, int which) {
@@ -156,7 +154,8 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
       md += " " + arm.label + " | " + std::to_string(arm.units.size());
       for (int w = 0; w < 3; ++w) {
         const auto s = summary_of(arm.units, w);
-        md += s.n == 0 ? std::string(" | never | – | –") : " | " + num(s.mean) + " | " + num(s.sd) + " | " + interval(s);
+        md += s.n == 0 ? std::string(" | never | – | –")
+                       : " | " + report_number(s.mean) + " | " + report_number(s.sd) + " | " + interval(s);
         if (w == 2) md += " | " + std::to_string(s.n);
       }
       md += " |\n";
@@ -194,9 +193,10 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
       const auto c = summarize(dc), p = summarize(dp), v = summarize(dv);
       table += "|";
       for (const auto& cell : group_cells[gk]) table += " " + cell + " |";
-      table += " " + arm.label + " − " + ref.label + " | " + std::to_string(c.n) + " | " + num(c.mean) + " | " +
-               num(c.sd) + " | " + interval(c) + " | " + (v.n ? num(v.mean) : "–") + " | " + (v.n ? num(v.sd) : "–") +
-               " | " + interval(v) + " | " + std::to_string(v.n) + " | " + num(p.mean) + " | " + interval(p) + " |\n";
+      table += " " + arm.label + " − " + ref.label + " | " + std::to_string(c.n) + " | " + report_number(c.mean) +
+               " | " + report_number(c.sd) + " | " + interval(c) + " | " + (v.n ? report_number(v.mean) : "–") +
+               " | " + (v.n ? report_number(v.sd) : "–") + " | " + interval(v) + " | " + std::to_string(v.n) + " | " +
+               report_number(p.mean) + " | " + interval(p) + " |\n";
     }
   }
   md += any ? "Each arm against the first of its configuration, on units that share seed and world "
