@@ -1,6 +1,7 @@
 #include "config/gridworld_scenario.h"
 
 #include "core/atomic_file.h"
+#include "sim/gridworld/corridor_world.h"
 #include "sim/gridworld/grid_map.h"
 
 namespace satsim::config {
@@ -11,10 +12,37 @@ std::vector<std::string> algorithm_names() {
           "normalized_boltzmann"};
 }
 
+// A member of the corridor-world family (sim/gridworld/corridor_world.h), generated here
+// once; everything after the scenario sees only its map text.
+void read_corridor(Section c, GridScenario& s) {
+  grid::CorridorWorldSpec spec;
+  spec.size_cells = static_cast<int>(c.integer("size_cells", spec.size_cells, 4, 1024));
+  spec.horizontal = c.choice("wall", "vertical", {"vertical", "horizontal"}) == "horizontal";
+  spec.corridor_length_cells =
+      static_cast<int>(c.integer("corridor_length_cells", spec.corridor_length_cells, 1, 1024));
+  spec.corridor_width_cells = static_cast<int>(c.integer("corridor_width_cells", spec.corridor_width_cells, 1, 1024));
+  const std::vector<double> fallback(spec.corridor_positions.begin(), spec.corridor_positions.end());
+  spec.corridor_positions.clear();
+  for (double p : c.number_list("corridor_positions", fallback, closed(1.0, 1024.0))) {
+    if (p != static_cast<double>(static_cast<int>(p))) c.fail("corridor_positions", "must be whole cells");
+    spec.corridor_positions.push_back(static_cast<int>(p));
+  }
+  spec.jag_cells = static_cast<int>(c.integer("jag_cells", spec.jag_cells, 0, 512));
+  spec.jag_seed = c.seed("jag_seed", spec.jag_seed);
+  c.finish();
+  try {
+    s.map_text = grid::format_map(grid::generate_corridor_world(spec));
+  } catch (const std::invalid_argument& e) {
+    c.fail_here(e.what());
+  }
+  s.map_file.clear();
+}
+
 void read_world(Section& world, GridScenario& s, const std::filesystem::path& base_dir) {
-  const bool has_map = world.has("map"), has_text = world.has("map_text"), has_random = world.has("random");
-  if (int(has_map) + int(has_text) + int(has_random) != 1)
-    world.fail_here("needs exactly one of map (a file), map_text (inline) or [world.random]");
+  const bool has_map = world.has("map"), has_text = world.has("map_text"), has_random = world.has("random"),
+             has_corridor = world.has("corridor");
+  if (int(has_map) + int(has_text) + int(has_random) + int(has_corridor) != 1)
+    world.fail_here("needs exactly one of map (a file), map_text (inline), [world.random] or [world.corridor]");
   s.rc = world.number("rc", s.rc, open_closed(0.0, 1.0));
   if (has_map) {
     const std::filesystem::path p = base_dir / world.text("map", "");
@@ -35,6 +63,8 @@ void read_world(Section& world, GridScenario& s, const std::filesystem::path& ba
     } catch (const InputError& e) {
       world.fail_in_text("map_text", e.where().line, e.where().column, e.detail());
     }
+  } else if (has_corridor) {
+    read_corridor(*world.section("corridor"), s);
   } else {
     Section r = *world.section("random");
     s.random_world = true;
@@ -105,7 +135,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
   s.seed = root.seed("seed", s.seed);
 
   auto world = root.section("world");
-  if (!world) root.fail("world", "is required (a [world] table with map, map_text or [world.random])");
+  if (!world) root.fail("world", "is required (a [world] table with map, map_text, [world.random] or [world.corridor])");
   read_world(*world, s, base_dir);
 
   if (auto rw = root.section("rewards")) {

@@ -58,7 +58,7 @@ TEST(GridScenario, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(""), "t.toml:1:1: mode: is required (\"gridworld\" or \"car_following\")");
   EXPECT_EQ(error_of("mode = \"grid\"\n"), "t.toml:1:8: mode: must be one of gridworld, car_following, got 'grid'");
   EXPECT_EQ(error_of("mode = \"gridworld\"\n"),
-            "t.toml:1:1: world: is required (a [world] table with map, map_text or [world.random])");
+            "t.toml:1:1: world: is required (a [world] table with map, map_text, [world.random] or [world.corridor])");
   EXPECT_EQ(error_of(std::string(kMinimal) + "rc = 1.5\n"), "t.toml:4:6: world.rc: must be (0, 1], got 1.5");
   EXPECT_EQ(error_of(std::string(kMinimal) + "[learner]\nalgorithms = [\"sat\"]\n"),
             "t.toml:5:14: learner.algorithms: unknown algorithm 'sat' (one of satisficing, softmax, boltzmann, "
@@ -71,7 +71,7 @@ TEST(GridScenario, ErrorsNameFileLineAndKey) {
             "t.toml:3:7: world.map: cannot read map file " + (kScenarios / "maps/none.txt").string() +
                 ": No such file or directory");
   EXPECT_EQ(error_of("mode = \"gridworld\"\n[world]\nmap = \"maps/figure1.txt\"\n[world.random]\nobstacles = 3\n"),
-            "t.toml:2:1: world: needs exactly one of map (a file), map_text (inline) or [world.random]");
+            "t.toml:2:1: world: needs exactly one of map (a file), map_text (inline), [world.random] or [world.corridor]");
   EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.random]\nwidth = 2\nheight = 2\nobstacles = 3\n"),
             "t.toml:5:13: world.random.obstacles: must leave the start and goal free: at most 2");
 }
