@@ -39,7 +39,7 @@ std::string float_text(double v) {
   return s;
 }
 
-// The TOML text of a value, as an override takes it. Tables and dates are refused.
+// The TOML text of a value, as an override takes it (keys of a table in sorted order). Dates are refused.
 std::string value_text(const Reader& rd, const toml::node& n, const std::string& key) {
   if (auto s = n.value_exact<std::string>()) return config::toml_basic_string(*s);
   if (auto i = n.value_exact<std::int64_t>()) return std::to_string(*i);
@@ -53,7 +53,16 @@ std::string value_text(const Reader& rd, const toml::node& n, const std::string&
     for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + value_text(rd, *a->get(i), key);
     return out + "]";
   }
-  rd.fail(n, key, "a value must be a string, number, boolean or array, got " + config::type_name(n));
+  if (const auto* t = n.as_table()) {  // an inline table, e.g. a whole [world.corridor]
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [k, v] : *t) {
+      out += (first ? " " : ", ") + config::toml_basic_string(std::string(k.str())) + " = " + value_text(rd, v, key);
+      first = false;
+    }
+    return out + (first ? "}" : " }");
+  }
+  rd.fail(n, key, "a value must be a string, number, boolean, array or inline table, got " + config::type_name(n));
 }
 
 bool is_range(const toml::table& t) {

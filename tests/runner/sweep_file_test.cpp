@@ -63,6 +63,18 @@ TEST(SweepFile, RangesListsAndNestedKeys) {
   EXPECT_TRUE(s.paired.empty());
 }
 
+TEST(SweepFile, InlineTablesAreValuesWrittenWithSortedKeys) {
+  // A whole sub-table as one axis value (the corridor family's members): its TOML text,
+  // keys sorted, nested tables and arrays included, so an override replaces the table.
+  const SweepSpec s = read_sweep_text(
+      kBase + "[axes]\nworld = [{ corridor = {} }, { corridor = { jag_cells = 0, corridor_positions = [2, 15] } }]\n",
+      "s.toml", kDir);
+  ASSERT_EQ(s.axes.size(), 1u);
+  ASSERT_EQ(s.axes[0].values.size(), 2u);
+  EXPECT_EQ(s.axes[0].values[0].text, "{ \"corridor\" = {} }");
+  EXPECT_EQ(s.axes[0].values[1].text, "{ \"corridor\" = { \"corridor_positions\" = [2, 15], \"jag_cells\" = 0 } }");
+}
+
 TEST(SweepFile, ErrorsAreOneLineAndLocated) {
   EXPECT_EQ(error_of(kBase + "seed = 3\n[axes]\nworld.rc = [0.6]\n"),
             "s.toml:2:8: seed: unknown key (a sweep file has base, name, seeds, paired, [set], [axes])");
@@ -85,7 +97,7 @@ TEST(SweepFile, ErrorsAreOneLineAndLocated) {
   EXPECT_EQ(error_of("seeds = 2\n"), "s.toml:1:1: base: is required (the base scenario file)");
   // Type names are the scenario reader's (config::type_name), dates included.
   EXPECT_EQ(error_of(kBase + "[axes]\nn = [1979-05-27]\n"),
-            "s.toml:3:6: n: a value must be a string, number, boolean or array, got a date");
+            "s.toml:3:6: n: a value must be a string, number, boolean, array or inline table, got a date");
   EXPECT_EQ(error_of(kBase + "[axes]\nn = { from = 5, to = 10, step = \"x\" }\n"),
             "s.toml:3:33: n.step: must be a finite number, got a string");
   EXPECT_EQ(error_of(kBase + "[axes\n"), "s.toml:2:6: Error while parsing table header: expected ']', saw '\\n'");
