@@ -350,8 +350,20 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
       all.push_back(&t);
       res.env_steps += t.env_steps;
       res.capped_epochs += t.capped_epochs;
+      res.test_trials += t.reached.size();
+      for (double r : t.reached) res.capped_test_trials += r > 0 ? 0 : 1;  // a trial ends at the goal or the cap
     }
     res.curve = make_curve(all, s.experiment.test_every);
+    {
+      std::vector<double> path, coll;
+      const auto n = static_cast<std::size_t>(s.experiment.steady_points);
+      for (const auto* t : all) {
+        path.push_back(steady_state(t->path_length, n));
+        coll.push_back(steady_state(t->collisions, n));
+      }
+      res.steady_path_length_ci95 = summarize(path).ci95;
+      res.steady_collisions_ci95 = summarize(coll).ci95;
+    }
     const Steady pooled = analyse(res.curve, s);
     res.steady_path_length = pooled.path;
     res.steady_collisions = pooled.collisions;

@@ -61,11 +61,16 @@ struct AlgorithmResult {
   std::vector<CurvePoint> curve;   // across all learners of all worlds
   std::vector<WorldResult> worlds;
   double steady_path_length = 0, steady_collisions = 0;  // of the pooled curve
+  // Half-widths of the 95 % t-intervals of those two means across learners: each learner's
+  // own steady state (the mean of its last steady_points test points) is one sample.
+  double steady_path_length_ci95 = 0, steady_collisions_ci95 = 0;
   double steady_reached_fraction = 0;
   double convergence_epoch_mean = -1;   // mean over worlds that converged; -1 when none did
   int worlds_converged = 0;
   std::uint64_t env_steps = 0;
   std::uint64_t capped_epochs = 0;
+  std::uint64_t test_trials = 0;         // test trials of all learners of all worlds
+  std::uint64_t capped_test_trials = 0;  // of which stopped by test_step_cap (they did not reach the goal)
   double wall_seconds = 0;
   std::vector<learner::Tables> tables;  // per scenario.tables: none, learner 0 of world 0, or all
 };

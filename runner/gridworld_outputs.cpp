@@ -67,6 +67,8 @@ std::string gridworld_summary_json(const config::GridScenario& s, const std::vec
     a["epochs"] = s.experiment.epochs;
     a["steady_path_length"] = r.steady_path_length;
     a["steady_collisions"] = r.steady_collisions;
+    a["steady_path_length_ci95"] = r.steady_path_length_ci95;  // 95 % t-interval half-width across learners
+    a["steady_collisions_ci95"] = r.steady_collisions_ci95;
     a["steady_reached_fraction"] = r.steady_reached_fraction;
     // Mean over worlds of each world's convergence epoch; null when no world converged.
     if (r.worlds_converged > 0) a["convergence_epoch"] = r.convergence_epoch_mean;
@@ -74,6 +76,8 @@ std::string gridworld_summary_json(const config::GridScenario& s, const std::vec
     a["worlds_converged"] = r.worlds_converged;
     a["env_steps"] = r.env_steps;
     a["capped_learning_epochs"] = r.capped_epochs;
+    a["test_trials"] = r.test_trials;
+    a["capped_test_trials"] = r.capped_test_trials;
     a["wall_seconds"] = r.wall_seconds;  // the only field that differs between identical runs
     a["seed"] = s.seed;
     list.push_back(std::move(a));

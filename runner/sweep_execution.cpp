@@ -25,13 +25,15 @@ std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
 std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
   std::string out =
       "algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
-      "worlds_converged,worlds,env_steps,capped_epochs\n";
+      "worlds_converged,worlds,env_steps,capped_epochs,test_trials,capped_test_trials,steady_path_length_ci95,steady_collisions_ci95\n";
   for (const auto& r : results)
     out += std::string(learner::algorithm_name(r.algorithm)) + ',' + csv_number(r.steady_path_length) + ',' +
            csv_number(r.steady_collisions) + ',' + csv_number(r.steady_reached_fraction) + ',' +
            csv_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
            std::to_string(r.worlds.size()) + ',' + std::to_string(r.env_steps) + ',' +
-           std::to_string(r.capped_epochs) + '\n';
+           std::to_string(r.capped_epochs) + ',' + std::to_string(r.test_trials) + ',' +
+           std::to_string(r.capped_test_trials) + ',' + csv_number(r.steady_path_length_ci95) + ',' +
+           csv_number(r.steady_collisions_ci95) + '\n';
   return out;
 }
 

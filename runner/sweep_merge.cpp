@@ -69,7 +69,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   for (const auto& a : plan.axes)
     if (a != "seed") (csv += ',') += csv_field(a);
   csv += ",algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
-         "worlds_converged,worlds,env_steps,capped_epochs\n";
+         "worlds_converged,worlds,env_steps,capped_epochs,test_trials,capped_test_trials,steady_path_length_ci95,steady_collisions_ci95\n";
   std::vector<std::string> config_order, group_order;
   std::map<std::string, std::vector<std::string>> config_cells;  // configuration -> its axis values
   std::map<std::string, Arm> configs;                            // configuration + algorithm -> units
@@ -79,7 +79,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   std::map<std::string, Arm> group_arms;
   for (const auto& run : plan.runs) {
     const auto& rd = run_dirs[run.index];
-    for (const auto& row : read_csv_rows(rd / "sweep_algorithms.csv", 9)) {
+    for (const auto& row : read_csv_rows(rd / "sweep_algorithms.csv", 13)) {
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)

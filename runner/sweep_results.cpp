@@ -100,7 +100,7 @@ std::vector<std::vector<std::string>> read_csv_rows(const std::filesystem::path&
 std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_dir) {
   std::vector<AlgorithmResult> out;
   const auto algorithms = run_dir / "sweep_algorithms.csv";
-  for (const auto& row : read_csv_rows(algorithms, 9)) {
+  for (const auto& row : read_csv_rows(algorithms, 13)) {
     AlgorithmResult r;
     r.algorithm = algorithm_of(row[0], algorithms);
     r.steady_path_length = parse<double>(row[1], algorithms);
@@ -110,6 +110,10 @@ std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_d
     r.worlds_converged = parse<int>(row[5], algorithms);
     r.env_steps = parse<std::uint64_t>(row[7], algorithms);
     r.capped_epochs = parse<std::uint64_t>(row[8], algorithms);
+    r.test_trials = parse<std::uint64_t>(row[9], algorithms);
+    r.capped_test_trials = parse<std::uint64_t>(row[10], algorithms);
+    r.steady_path_length_ci95 = parse<double>(row[11], algorithms);
+    r.steady_collisions_ci95 = parse<double>(row[12], algorithms);
     out.push_back(std::move(r));
   }
   const auto worlds = run_dir / "sweep_worlds.csv";

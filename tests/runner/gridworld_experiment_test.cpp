@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "config/scenario.h"
 #include "runner/gridworld_outputs.h"
 
@@ -65,6 +67,42 @@ TEST(GridExperiment, TestTrialsCappedCountAsNotReached) {
     EXPECT_EQ(c.reached_fraction, 0.0);
     EXPECT_EQ(c.path_length_mean, 5.0);
   }
+  // 6 learners x 600 / 100 test points: every one of the 36 trials stopped by the cap.
+  EXPECT_EQ(r[0].test_trials, 36u);
+  EXPECT_EQ(r[0].capped_test_trials, 36u);
+}
+
+TEST(GridExperiment, UncappedTrialsAreCountedAsSuchAndTheCountIsExact) {
+  // rc = 1 and 2000 epochs: satisficing reaches the goal on (almost) every test trial, and
+  // the count of capped trials is the count of test points where the goal was not reached.
+  const auto r = run_grid_experiment(small({{"world.rc", "1.0"}, {"experiment.epochs", "2000"}}), {});
+  EXPECT_EQ(r[0].test_trials, 120u);  // 6 learners x 20 test points
+  double not_reached = 0;
+  for (const auto& c : r[0].curve) not_reached += 6.0 * (1.0 - c.reached_fraction);
+  EXPECT_EQ(static_cast<double>(r[0].capped_test_trials), std::round(not_reached));
+  EXPECT_LT(r[0].capped_test_trials, 120u);
+}
+
+TEST(GridExperiment, SteadyIntervalsAreTheTIntervalAcrossLearners) {
+  // Two learners: the half-width is t(0.975, 1) sd / sqrt(2) with sd = |a - b| / sqrt(2),
+  // so 12.7062 |a - b| / 2, where a and b are each learner's mean over its 6 test points.
+  const auto s = small({{"experiment.learners", "2"}});
+  const auto r = run_grid_experiment(s, {});
+  const auto worlds = build_worlds(s);
+  double path[2], coll[2];
+  for (int k = 0; k < 2; ++k) {
+    const LearnerTrace t = run_learner(learner::Algorithm::Satisficing, worlds[0], s, learner_seed(s.seed, 0, k));
+    ASSERT_EQ(t.path_length.size(), 6u);
+    path[k] = coll[k] = 0;
+    for (std::size_t i = 0; i < 6; ++i) {
+      path[k] += t.path_length[i] / 6.0;
+      coll[k] += t.collisions[i] / 6.0;
+    }
+  }
+  EXPECT_NE(path[0], path[1]);
+  EXPECT_NEAR(r[0].steady_path_length_ci95, 12.7062 * std::abs(path[0] - path[1]) / 2.0, 1e-3);
+  EXPECT_NEAR(r[0].steady_collisions_ci95, 12.7062 * std::abs(coll[0] - coll[1]) / 2.0, 1e-3);
+  EXPECT_NEAR(r[0].steady_path_length, (path[0] + path[1]) / 2.0, 1e-9);
 }
 
 TEST(GridExperiment, RandomWorldsAreDrawnFromTheSeed) {

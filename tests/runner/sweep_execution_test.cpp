@@ -77,7 +77,7 @@ TEST(SweepExecution, ThreeShardsMergedEqualTheUnshardedRun) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "index,id,replicate,seed,world.rc,world.random.obstacles,learner.algorithms,algorithm,steady_path_length,"
             "steady_collisions,steady_reached_fraction,convergence_epoch_mean,worlds_converged,worlds,env_steps,"
-            "capped_epochs");
+            "capped_epochs,test_trials,capped_test_trials,steady_path_length_ci95,steady_collisions_ci95");
   EXPECT_NE(csv.find("\n2,r0002-"), std::string::npos);
   EXPECT_NE(csv.find(",0.6,2,\"[\"\"softmax\"\"]\",softmax,"), std::string::npos);
   // The report pairs the algorithm arms, which share worlds and seeds: 4 configurations x 2 seeds x 2 worlds.
@@ -157,7 +157,7 @@ TEST(SweepMerge, PairedDifferencesByHand) {
     fs::create_directories(d);
     write_file_atomic(d / "sweep_worlds.csv", "algorithm,world,obstacles,shortest_path,steady_path_length,"
                                               "steady_collisions,convergence_epoch\n" + worlds);
-    write_file_atomic(d / "sweep_algorithms.csv", "a,b,c,d,e,f,g,h,i\n" + name + ",1,2,3,4,5,6,7,8\n");
+    write_file_atomic(d / "sweep_algorithms.csv", "a,b,c,d,e,f,g,h,i,j,k,l,m\n" + name + ",1,2,3,4,5,6,7,8,9,10,11,12\n");
     write_file_atomic(d / "done", "x");
   };
   write_run(a, "satisficing", "satisficing,0,5,9,10,1,100\nsatisficing,1,5,9,20,2,200\nsatisficing,2,5,9,30,3,-1\n");
@@ -176,8 +176,8 @@ TEST(SweepMerge, PairedDifferencesByHand) {
             std::string::npos)
       << t.report_md;
   EXPECT_EQ(t.results_csv.substr(t.results_csv.find('\n') + 1),
-            "0,r0000-aaaaaaaa,0,7,\"[\"\"satisficing\"\"]\",satisficing,1,2,3,4,5,6,7,8\n"
-            "1,r0001-bbbbbbbb,0,7,\"[\"\"softmax\"\"]\",softmax,1,2,3,4,5,6,7,8\n");
+            "0,r0000-aaaaaaaa,0,7,\"[\"\"satisficing\"\"]\",satisficing,1,2,3,4,5,6,7,8,9,10,11,12\n"
+            "1,r0001-bbbbbbbb,0,7,\"[\"\"softmax\"\"]\",softmax,1,2,3,4,5,6,7,8,9,10,11,12\n");
 }
 
 }  // namespace

@@ -45,6 +45,10 @@ TEST(SweepResults, ARunsFilesGiveBackTheExperimentsResultsExactly) {
   EXPECT_EQ(g.worlds_converged, e.worlds_converged);
   EXPECT_EQ(g.env_steps, e.env_steps);
   EXPECT_EQ(g.capped_epochs, e.capped_epochs);
+  EXPECT_EQ(g.test_trials, e.test_trials);
+  EXPECT_EQ(g.capped_test_trials, e.capped_test_trials);
+  EXPECT_EQ(g.steady_path_length_ci95, e.steady_path_length_ci95);
+  EXPECT_EQ(g.steady_collisions_ci95, e.steady_collisions_ci95);
   ASSERT_EQ(g.worlds.size(), 2u);
   for (std::size_t w = 0; w < 2; ++w) {
     EXPECT_EQ(g.worlds[w].world, static_cast<int>(w));
