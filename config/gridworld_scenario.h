@@ -20,12 +20,17 @@
 
 namespace satsim::config {
 
+// The paper runs learning epochs and test trials until the goal; the default caps are only a
+// safety net, far above its longest mean path (2100 steps), so a learner that never reaches
+// the goal still ends. Smaller caps (the capped protocol) are an option.
+inline constexpr int kSafetyStepCap = 1000000;
+
 struct GridExperimentParams {
   int learners = 100;                 // K independent learners per world (the paper: 1000)
   int epochs = 20000;                 // E learning epochs per learner
   int test_every = 100;               // a test trial every N epochs (the paper: 100)
-  int learning_step_cap = 10000;      // a learning epoch stops here (counted and reported)
-  int test_step_cap = 1000;           // a test trial stops here; it then counts as not reaching the goal
+  int learning_step_cap = kSafetyStepCap;  // a learning epoch stops here (counted and reported)
+  int test_step_cap = kSafetyStepCap;      // a test trial stops here; it then counts as not reaching the goal
   int steady_points = 10;             // steady state = mean of the last N test points (Section 4.3)
   int running_mean_points = 5;        // convergence: running mean of N test points ...
   double convergence_tolerance = 0;   // ... within this fraction of the steady state; 0 = the paper's

@@ -38,6 +38,8 @@ TEST(GridScenario, DefaultsAreThePapers) {
   EXPECT_EQ(s.rewards.collision, -1.0);
   EXPECT_EQ(s.rewards.step, 0.0);
   EXPECT_EQ(s.experiment.test_every, 100);
+  EXPECT_EQ(s.experiment.learning_step_cap, 1000000);  // the paper's "until the goal", with a safety net
+  EXPECT_EQ(s.experiment.test_step_cap, 1000000);
   EXPECT_EQ(s.algorithms, std::vector<learner::Algorithm>{learner::Algorithm::Satisficing});
   EXPECT_FALSE(s.map_text.empty());
 }
@@ -52,6 +54,22 @@ TEST(GridScenario, EveryShippedGridworldScenarioLoads) {
       if (std::holds_alternative<GridScenario>(l.spec)) ++count;
     }
   EXPECT_GE(count, 6);
+}
+
+TEST(GridScenario, ACorridorTableGeneratesItsMapAndErrorsAreLocated) {
+  const GridScenario s = load_text("mode = \"gridworld\"\n[world]\n[world.corridor]\njag_cells = 0\n"
+                                   "corridor_positions = [2, 5]\nsize_cells = 6\n");
+  EXPECT_EQ(s.map_text, "..##.G\n......\n..##..\n..##..\n......\nS.##..\n");
+  EXPECT_TRUE(s.map_file.empty());
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.corridor]\ncorridor_positions = [4, 5]\n"),
+            "t.toml:2:1: world.corridor: corridors at 4 and 5 overlap or touch; leave at least one row of wall "
+            "between them");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.corridor]\ncorridor_positions = [4.5]\n"),
+            "t.toml:3:22: world.corridor.corridor_positions: must be whole cells");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.corridor]\nwall = \"diagonal\"\n"),
+            "t.toml:3:8: world.corridor.wall: must be one of vertical, horizontal, got 'diagonal'");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.corridor]\nwidth = 3\n"),
+            "t.toml:3:9: world.corridor.width: unknown key");
 }
 
 TEST(GridScenario, ErrorsNameFileLineAndKey) {
