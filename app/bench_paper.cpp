@@ -46,7 +46,7 @@ runner::PaperScale scale_of(const BenchPaperOptions& o) {
   if (o.epochs > 0) s.epochs = o.epochs;
   if (!o.sections.empty()) {
     s.sections.clear();
-    for (const char* section : {"4.2", "4.3", "4.4"})  // canonical order: one scale, one folder
+    for (const char* section : {"4.2", "4.3", "4.4", "maps"})  // canonical order: one scale, one folder
       for (const auto& want : o.sections)
         if (want == section) {
           s.sections.push_back(section);
@@ -135,7 +135,8 @@ void report(const std::vector<std::filesystem::path>& dirs, const std::filesyste
   const runner::PaperResults results = runner::read_paper_results(dirs);
   const runner::PaperScale& scale = results.scale;
   const std::pair<const char*, bool> parts[] = {{"sweep-4.2", scale.wants("4.2") || scale.wants("4.4")},
-                                                {"sweep-4.3", scale.wants("4.3")}};
+                                                {"sweep-4.3", scale.wants("4.3")},
+                                                {"sweep-maps", scale.wants("maps")}};
   for (const auto& [folder, wanted] : parts) {
     if (!wanted) continue;  // a folder of another scale, left alone
     std::vector<std::filesystem::path> part;

@@ -3,12 +3,14 @@
 #include "app/bench_paper_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <sstream>
 
+#include "config/gridworld_scenario.h"
 #include "core/input_error.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/output_set.h"
@@ -68,6 +70,19 @@ const AlgorithmResult* need(const std::vector<AlgorithmResult>& rs, Algorithm a,
   return r;
 }
 
+// "mean ± half-width of its 95 % t-interval".
+std::string with_interval(double mean, double ci95) {
+  return report_number(mean, kDigits) + " ± " + report_number(ci95, kSpreadDigits);
+}
+
+// The agreement rule of the map-sensitivity study, said once in the report.
+constexpr double kAgreementFraction = 0.25;
+bool agrees(double ours, double paper) { return std::abs(ours - paper) <= kAgreementFraction * paper; }
+
+std::string percent_of(std::uint64_t part, double whole) {
+  return whole > 0 ? report_number(100.0 * static_cast<double>(part) / whole, kDigits) + " %" : std::string("–");
+}
+
 bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 // Writes a gnuplot script next to the CSVs and runs it; returns false when gnuplot failed.
@@ -78,6 +93,73 @@ bool plot(const std::filesystem::path& dir, const std::string& name, const std::
   s.write_to(dir);
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + name + ".gp' >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
+}
+
+// The Section 4.2 table on each member of the corridor-world family, beside the paper's,
+// and which members agree with it.
+std::string corridor_family_section(const runner::PaperResults& results) {
+  const std::size_t members = results.map_members.size();
+  const int k = results.scale.learners_per_member();
+  const Algorithm algorithms[2] = {Algorithm::Satisficing, Algorithm::Softmax};
+  std::ostringstream md;
+  md << "## How much the Section 4.2 table depends on the map: the corridor-world family\n\n"
+     << "The paper describes its world in words only; each member below fits them (docs/results/corridor-family.md "
+        "says how the default, M1, was chosen before any run). Satisficing (sat) and softmax (soft), "
+     << k << " learners a member, γ = 0.95, the same protocol. Each cell: mean ± 95 % t-interval half-width across "
+        "learners; ✓ marks a value within "
+     << report_number(100 * kAgreementFraction, 2) << " % of the paper's.\n\n";
+  for (std::size_t m = 0; m < members; ++m) md << "- M" << m + 1 << ": `" << results.map_members[m] << "`\n";
+  std::vector<int> sat_soft_09;  // members with both at rc 0.9 within the rule
+  for (int metric = 0; metric < 2; ++metric) {
+    md << "\n" << (metric == 0 ? "Path length (steps per test trial)" : "Collisions per test trial") << ":\n\n| member";
+    for (double rc : kRc42) md << " | sat rc " << report_number(rc, 2) << " | soft rc " << report_number(rc, 2);
+    md << " |\n|---|---|---|---|---|---|---|\n| paper";
+    for (std::size_t i = 0; i < kRc42.size(); ++i)
+      for (std::size_t a = 0; a < 2; ++a)
+        md << " | " << report_number(metric == 0 ? kPaper42[a].path[i] : kPaper42[a].collisions[i], kDigits);
+    md << " |\n";
+    std::array<int, 6> agreeing{};
+    for (std::size_t m = 0; m < members; ++m) {
+      md << "| M" << m + 1;
+      bool both_09 = true;
+      for (std::size_t i = 0; i < kRc42.size(); ++i) {
+        const auto& rs = need(results.maps, std::make_pair(m, kRc42[i]),
+                              "member M" + std::to_string(m + 1) + " at rc " + rc_tag(kRc42[i]));
+        for (std::size_t a = 0; a < 2; ++a) {
+          const AlgorithmResult* r = need(rs, algorithms[a], "member M" + std::to_string(m + 1));
+          const double ours = metric == 0 ? r->steady_path_length : r->steady_collisions;
+          const double paper = metric == 0 ? kPaper42[a].path[i] : kPaper42[a].collisions[i];
+          const bool ok = agrees(ours, paper);
+          agreeing[i * 2 + a] += ok ? 1 : 0;
+          if (kRc42[i] == 0.9) both_09 &= ok;
+          md << " | " << with_interval(ours, metric == 0 ? r->steady_path_length_ci95 : r->steady_collisions_ci95)
+             << (ok ? " ✓" : "");
+        }
+      }
+      md << " |\n";
+      if (metric == 0 && both_09) sat_soft_09.push_back(static_cast<int>(m + 1));
+    }
+    md << "| agree";
+    for (int n : agreeing) md << " | " << n << " of " << members;
+    md << " |\n";
+  }
+  md << "\nMembers where satisficing and softmax at rc 0.9 are both within "
+     << report_number(100 * kAgreementFraction, 2) << " % of the paper's 50 and 40 steps: ";
+  if (sat_soft_09.empty()) md << "none";
+  for (std::size_t i = 0; i < sat_soft_09.size(); ++i) md << (i ? ", " : "") << "M" << sat_soft_09[i];
+  md << " (" << sat_soft_09.size() << " of " << members << ").\n\nCapped by the safety cap (learning epochs / test "
+        "trials), members with any:";
+  bool any = false;
+  for (std::size_t m = 0; m < members; ++m)
+    for (double rc : kRc42)
+      for (const auto& r : results.maps.at({m, rc}))
+        if (r.capped_epochs > 0 || r.capped_test_trials > 0) {
+          md << (any ? "; " : " ") << "M" << m + 1 << " " << learner::algorithm_name(r.algorithm) << " rc "
+             << report_number(rc, 2) << ": " << r.capped_epochs << " / " << r.capped_test_trials;
+          any = true;
+        }
+  md << (any ? ".\n\n" : " none.\n\n");
+  return md.str();
 }
 
 }  // namespace
@@ -95,6 +177,9 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
      << "Scale: " << k42 << " learners per configuration in Sections 4.2 and 4.4, " << k43
      << (k43 == 1 ? " learner" : " learners") << " per world in Section 4.3 (" << worlds << " worlds a density), "
      << epochs << " learning epochs, a test trial every 100 epochs. The paper used 1000 learners.\n"
+     << "Protocol: the paper's. Learning epochs start on a random open cell and test trials on the start cell, and "
+        "both run until the goal, with a safety cap of "
+     << config::kSafetyStepCap << " steps (every capped epoch and trial is counted below).\n"
      << "Parameters are the paper's and were not tuned. Reproduce: `satsim bench paper --learners " << k42
      << " --epochs " << epochs << "`.\n\n";
   if (want("4.2") || want("4.3")) {
@@ -127,7 +212,9 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
     }
     files.add("section4_2_curves.csv", curves);
     if (want("4.2")) {
-      md << "## Section 4.2: the corridor world (γ = 0.95), steady state (mean of the last 10 test points)\n\n"
+      md << "## Section 4.2: the default corridor world (γ = 0.95), steady state (mean of the last 10 test points)\n\n"
+         << "The world is the default member of the corridor-world family (docs/results/corridor-family.md). `ours` is "
+            "the mean across learners ± the half-width of its 95 % t-interval.\n\n"
          << "| metric | algorithm | rc 0.6 paper | rc 0.6 ours | rc 0.9 paper | rc 0.9 ours | rc 0.99 paper | rc 0.99 "
             "ours |\n|---|---|---|---|---|---|---|---|\n";
       std::string table = "metric,algorithm,rc,paper,ours,ours_convergence_epoch\n";
@@ -138,7 +225,8 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
             const auto* res = find(by_rc[kRc42[i]], *learner::parse_algorithm(row.algorithm));
             const double ours = metric == 0 ? res->steady_path_length : res->steady_collisions;
             const double paper = metric == 0 ? row.path[i] : row.collisions[i];
-            md << " | " << report_number(paper, kDigits) << " | " << report_number(ours, kDigits);
+            const double ci = metric == 0 ? res->steady_path_length_ci95 : res->steady_collisions_ci95;
+            md << " | " << report_number(paper, kDigits) << " | " << with_interval(ours, ci);
             table += std::string(metric == 0 ? "path_length" : "collisions") + "," + row.algorithm + "," +
                      rc_tag(kRc42[i]) + "," + report_number(paper, 6) + "," + runner::csv_number(ours) + "," +
                      std::to_string(res->worlds.front().convergence_epoch) + "\n";
@@ -156,16 +244,15 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
         }
         md << " |\n";
       }
-      md << "\nLearning epochs stopped by the learning step cap (the paper runs each epoch to the goal; a cap keeps a "
-            "learner stuck in a safe zone from running forever):\n\n| algorithm | rc 0.6 | rc 0.9 | rc 0.99 |\n"
-            "|---|---|---|---|\n";
+      md << "\nLearning epochs and test trials stopped by the safety cap (learning epochs / test trials):\n\n"
+            "| algorithm | rc 0.6 | rc 0.9 | rc 0.99 |\n|---|---|---|---|\n";
       for (const auto& row : kPaper42) {
         md << "| " << row.algorithm;
         for (double rc : kRc42) {
           const auto* res = find(by_rc[rc], *learner::parse_algorithm(row.algorithm));
           const double epochs_all = static_cast<double>(k42) * epochs;
-          md << " | " << report_number(100.0 * static_cast<double>(res->capped_epochs) / epochs_all, kDigits)
-             << " %";
+          md << " | " << percent_of(res->capped_epochs, epochs_all) << " / "
+             << percent_of(res->capped_test_trials, static_cast<double>(res->test_trials));
         }
         md << " |\n";
       }
@@ -265,6 +352,7 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
           "2).\n\nFigures 5–8: `fig5_path_rc0.99.png`, `fig6_path_rc0.60.png`, `fig7_collisions_rc0.99.png`, "
           "`fig8_convergence_rc0.99.png`; data in `section4_3_density.csv`.\n\n";
   }
+  if (want("maps")) md << corridor_family_section(results);
   md << "## Cost\n\n" << results.env_steps
      << " environment steps. (Wall time is printed when the runs run, not written here: this report depends on the "
         "runs' results only, whatever the thread count or sharding.)\n";

@@ -69,6 +69,8 @@ bool PaperScale::wants(const std::string& section) const {
 
 int PaperScale::learners_per_world() const { return std::max(1, learners / kPaperWorldsPerDensity); }
 
+int PaperScale::learners_per_member() const { return std::max(2, learners / kPaperLearnersPerMemberDivisor); }
+
 std::vector<PaperSweep> paper_sweeps(const PaperScale& scale, const std::filesystem::path& sweep_dir) {
   std::vector<PaperSweep> out;
   const std::string epochs = std::to_string(scale.epochs);
@@ -87,6 +89,13 @@ std::vector<PaperSweep> paper_sweeps(const PaperScale& scale, const std::filesys
     set_value(p.spec, "experiment.epochs", epochs);
     set_value(p.spec, "experiment.learners", std::to_string(scale.learners_per_world()));
     set_value(p.spec, "world.random.worlds", std::to_string(kPaperWorldsPerDensity));
+    keep_algorithms(p.spec, {"satisficing", "softmax"});
+    out.push_back(std::move(p));
+  }
+  if (scale.wants("maps")) {
+    PaperSweep p{"sweep-maps", read_sweep_file(sweep_dir / "bench_paper_maps.toml")};
+    set_value(p.spec, "experiment.epochs", epochs);
+    set_value(p.spec, "experiment.learners", std::to_string(scale.learners_per_member()));
     keep_algorithms(p.spec, {"satisficing", "softmax"});
     out.push_back(std::move(p));
   }
@@ -117,8 +126,8 @@ PaperScale read_paper_scale(const std::filesystem::path& file) {
   s.sections.clear();
   for (const auto& v : *sections) {
     const auto t = v.value<std::string>();
-    if (!t || (*t != "4.2" && *t != "4.3" && *t != "4.4"))
-      throw InputError({name, 0, 0}, "sections", "expected 4.2, 4.3 or 4.4");
+    if (!t || (*t != "4.2" && *t != "4.3" && *t != "4.4" && *t != "maps"))
+      throw InputError({name, 0, 0}, "sections", "expected 4.2, 4.3, 4.4 or maps");
     s.sections.push_back(*t);
   }
   return s;
@@ -159,6 +168,14 @@ PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs) 
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       const auto n = value_of<int>(run.values[axis_of(plan, k, file)], k, file);
       append(out.random_worlds[{rc, n}], std::move(results));
+    });
+  if (out.scale.wants("maps"))
+    part("sweep-maps", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results) {
+      const std::string& member = run.values[axis_of(plan, "world", file)];
+      auto it = std::find(out.map_members.begin(), out.map_members.end(), member);
+      if (it == out.map_members.end()) it = out.map_members.insert(it, member);  // plan order: first seen first
+      const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
+      append(out.maps[{static_cast<std::size_t>(it - out.map_members.begin()), rc}], std::move(results));
     });
   return out;
 }

@@ -8,6 +8,8 @@
 //   DIR/bench_paper.toml   the scale (learners, epochs, sections): what `--from DIR` reports
 //   DIR/sweep-4.2/         the sweep folder of Sections 4.2/4.4 (when either is asked for)
 //   DIR/sweep-4.3/         the sweep folder of Section 4.3
+//   DIR/sweep-maps/        the Section 4.2 table on the corridor-world family (bench_paper_maps.toml;
+//                          asked for by section "maps", not run by default)
 // Each run is one algorithm in one configuration, so the runs are many (40 at the
 // default sections), and the report is built from the runs' files only: the same bytes whether
 // the runs ran in one process, on any thread count, or as shards on a cluster.
@@ -27,6 +29,7 @@ namespace satsim::runner {
 inline constexpr int kPaperDefaultLearners = 50;  // finishes within 20 minutes on 2 cores
 inline constexpr int kPaperDefaultEpochs = 20000;
 inline constexpr int kPaperWorldsPerDensity = 10;
+inline constexpr int kPaperLearnersPerMemberDivisor = 5;  // the family: learners / 5 a member, at least 2
 
 struct PaperScale {
   // Per configuration: all in the one world of Sections 4.2/4.4, spread over the ten
@@ -36,7 +39,8 @@ struct PaperScale {
   std::vector<std::string> sections{"4.2", "4.3", "4.4"};
 
   bool wants(const std::string& section) const;
-  int learners_per_world() const;  // Section 4.3
+  int learners_per_world() const;   // Section 4.3
+  int learners_per_member() const;  // the corridor family
 };
 
 struct PaperSweep {
@@ -61,6 +65,10 @@ struct PaperResults {
   // configuration in the order of the sweep's algorithm axis.
   std::map<double, std::vector<AlgorithmResult>> corridor;
   std::map<std::pair<double, int>, std::vector<AlgorithmResult>> random_worlds;
+  // The corridor family: each member's `world` value (TOML text) in the sweep's order, and
+  // results by (member index, rc).
+  std::vector<std::string> map_members;
+  std::map<std::pair<std::size_t, double>, std::vector<AlgorithmResult>> maps;
   std::uint64_t env_steps = 0;
 };
 

@@ -86,7 +86,7 @@ TEST(SweepPaper, TheScaleFileRoundTripsAndABadOneIsRefused) {
     read_paper_scale(dir / "bench_paper.toml");
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "bench_paper.toml").string() + ": sections: expected 4.2, 4.3 or 4.4");
+    EXPECT_EQ(std::string(e.what()), (dir / "bench_paper.toml").string() + ": sections: expected 4.2, 4.3, 4.4 or maps");
   }
   fs::remove_all(dir);
 }
