@@ -1,6 +1,7 @@
 // Same input, same PNG bytes, whatever LP_NUM_THREADS says. llvmpipe reads the variable
 // when a context is created, so each thread count runs in a fresh child process: this
-// test binary re-runs itself with a filter selecting RenderChild.WritePictures.
+// test binary re-runs itself selecting RenderChild.DISABLED_WritePictures: the child's entry
+// point, not a test of its own (disabled, so the suite never runs it alone).
 
 #include <gtest/gtest.h>
 
@@ -38,16 +39,16 @@ void write_pictures(const std::filesystem::path& dir) {
 }
 
 // Runs only as the child of Determinism.SameBytesWithOneAndFourRasterThreads.
-TEST(RenderChild, WritePictures) {
+TEST(RenderChild, DISABLED_WritePictures) {
   const char* out = std::getenv(kChildOutEnv);
-  if (out == nullptr) GTEST_SKIP() << "runs only as a child process of the determinism test";
+  ASSERT_NE(out, nullptr) << kChildOutEnv << " names the folder to write";
   write_pictures(out);
 }
 
 void run_child(const std::filesystem::path& dir, int threads) {
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
   const std::string cmd = "LP_NUM_THREADS=" + std::to_string(threads) + " " + kChildOutEnv + "='" + dir.string() +
-                          "' '" + self.string() + "' --gtest_filter=RenderChild.WritePictures > '" + dir.string() +
+                          "' '" + self.string() + "' --gtest_also_run_disabled_tests --gtest_filter=RenderChild.DISABLED_WritePictures > '" + dir.string() +
                           ".log' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\nsee " << dir.string() << ".log";
 }

@@ -230,11 +230,6 @@ TEST(GridworldPictures, HeatRangeIsThatOfTheCellsTheAgentActsIn) {
   EXPECT_EQ(h[4 * (3 * 6 + 0) + grid::East], 1.0);   // the start: its own value
 }
 
-TEST(GridworldPictures, RendererIsAvailableHere) {
-  // The failure without OpenGL 3.3 is checked end to end by ctest satsim_gridworld_pictures_cli.
-  EXPECT_NO_THROW(check_picture_renderer());
-}
-
 TEST(GridworldPictures, OffWhenTheScenarioSaysSoOrNoTablesAreKept) {
   const config::GridScenario off = figure1({{"output.pictures", "false"}, {"experiment.epochs", "100"}});
   EXPECT_FALSE(off.pictures);

@@ -1,7 +1,8 @@
 // The physics is a function of its inputs: a hash of every body transform after 60 s is
 // equal across two runs in one process (also when interleaved) and across processes. The
-// cross-process check re-runs this test binary as a child with SATSIM_DETERMINISM_HELPER=1,
-// in which mode Determinism.HelperRun prints its hash.
+// cross-process check re-runs this test binary as a child selecting
+// Determinism.DISABLED_ChildPrintsItsHash, which prints its hash: the child's entry point,
+// not a test of its own (disabled, so the suite never runs it alone).
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,6 @@
 namespace satsim::car {
 namespace {
 
-constexpr const char* kHelperEnv = "SATSIM_DETERMINISM_HELPER";
 constexpr const char* kHashPrefix = "transform_hash=";
 
 // 60 s of car following: the lead brakes at random (seeded), the ego aims at a 1 m gap with a
@@ -75,10 +75,8 @@ class Scene {
 
 std::string self_path() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
 
-TEST(Determinism, HelperRun) {
-  const std::uint64_t h = Scene().run(60.0);
-  EXPECT_NE(h, 0u);
-  if (std::getenv(kHelperEnv) != nullptr) std::printf("%s%s\n", kHashPrefix, hex64(h).c_str());
+TEST(Determinism, DISABLED_ChildPrintsItsHash) {
+  std::printf("%s%s\n", kHashPrefix, hex64(Scene().run(60.0)).c_str());
 }
 
 TEST(Determinism, TwoRunsInOneProcessGiveTheSameHash) {
@@ -106,8 +104,8 @@ TEST(Determinism, HashSeesASmallChange) {
 }
 
 TEST(Determinism, ChildProcessGivesTheSameHash) {
-  const std::string command = std::string(kHelperEnv) + "=1 '" + self_path() +
-                              "' --gtest_filter=Determinism.HelperRun 2>&1";
+  const std::string command = "'" + self_path() + "' --gtest_also_run_disabled_tests "
+                              "--gtest_filter=Determinism.DISABLED_ChildPrintsItsHash 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   ASSERT_NE(pipe, nullptr);
   std::string output;
