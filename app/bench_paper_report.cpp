@@ -273,6 +273,12 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
         md << "| " << rc_tag(rc) << " | " << report_number(s->steady_collisions, kDigits) << " | "
            << report_number(n->steady_collisions, kDigits) << " | " << ce(s) << " | " << ce(n) << " |\n";
       }
+      md << "\nCapped by the safety cap, normalised (learning epochs / test trials):";
+      for (double rc : kRc42) {
+        const auto* n = find(by_rc[rc], Algorithm::NormalizedSoftmax);
+        md << " rc " << rc_tag(rc) << " " << n->capped_epochs << " / " << n->capped_test_trials
+           << (rc == kRc42.back() ? ".\n" : ";");
+      }
       md << "\nThe paper: \"for each value of rc, the satisficing algorithm produces fewer collisions more quickly "
             "than the normalized algorithm.\"\n\n";
     }
@@ -349,7 +355,17 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
     md << "\nMean convergence ratio softmax / satisficing over all densities and slip levels: "
        << (ratio_n > 0 ? report_number(ratio_sum / ratio_n, kDigits) : std::string("n/a"))
        << " (the paper: satisficing \"consistently reaches convergence more than twice as fast\", a ratio above "
-          "2).\n\nFigures 5–8: `fig5_path_rc0.99.png`, `fig6_path_rc0.60.png`, `fig7_collisions_rc0.99.png`, "
+          "2).\n\nCapped by the safety cap over all densities and slip levels (learning epochs / test trials):";
+    for (const Algorithm a : {Algorithm::Satisficing, Algorithm::Softmax}) {
+      std::uint64_t epochs_capped = 0, trials_capped = 0;
+      for (const auto& [key, v] : res43) {
+        epochs_capped += find(v, a)->capped_epochs;
+        trials_capped += find(v, a)->capped_test_trials;
+      }
+      md << " " << learner::algorithm_name(a) << " " << epochs_capped << " / " << trials_capped
+         << (a == Algorithm::Softmax ? "." : ";");
+    }
+    md << "\n\nFigures 5–8: `fig5_path_rc0.99.png`, `fig6_path_rc0.60.png`, `fig7_collisions_rc0.99.png`, "
           "`fig8_convergence_rc0.99.png`; data in `section4_3_density.csv`.\n\n";
   }
   if (want("maps")) md << corridor_family_section(results);
