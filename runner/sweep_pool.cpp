@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "runner/first_failure.h"
+
 namespace satsim::runner {
 
 void run_sweep_jobs(std::size_t count, int threads, const std::function<void(std::size_t, int)>& job,
@@ -19,18 +21,19 @@ void run_sweep_jobs(std::size_t count, int threads, const std::function<void(std
 
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> failed{false};
-  std::exception_ptr error;
+  FirstFailure failures;  // the lowest-numbered job's error, whatever the thread count
   std::mutex m;
   std::condition_variable cv;
   auto worker = [&] {
-    for (std::size_t k; !failed.load() && (k = next.fetch_add(1)) < count;) {
-      try {
+    // Jobs are taken in index order, so every job below a failed one has started and runs
+    // to its end; jobs above it are skipped by FirstFailure.
+    for (std::size_t k; (k = next.fetch_add(1)) < count;) {
+      bool threw = true;
+      failures.run(k, [&] {
         job(k, per_job);
-      } catch (...) {
-        std::lock_guard lock(m);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-      }
+        threw = false;
+      });
+      if (threw) failed.store(true);
       done.fetch_add(1);
       cv.notify_one();
     }
@@ -46,7 +49,7 @@ void run_sweep_jobs(std::size_t count, int threads, const std::function<void(std
     }
   }
   for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  failures.rethrow();
   if (progress) progress({count, count, elapsed()});
 }
 

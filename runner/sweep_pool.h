@@ -11,8 +11,9 @@
 
 namespace satsim::runner {
 
-// Runs job(k, threads_per_job) for every k in [0, count). The first exception a job
-// throws stops the others from starting new jobs and is rethrown here. `progress`
+// Runs job(k, threads_per_job) for every k in [0, count). When jobs throw, the exception
+// of the lowest-numbered one is rethrown here, whatever the thread count: jobs below it
+// still run to their end, jobs above it are skipped (runner/first_failure.h). `progress`
 // (may be empty) is called about every 200 ms and once at the end, with the time since `start`.
 void run_sweep_jobs(std::size_t count, int threads, const std::function<void(std::size_t, int)>& job,
                     const std::function<void(const SweepProgress&)>& progress,

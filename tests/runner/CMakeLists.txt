@@ -21,6 +21,8 @@ satsim_add_test(sweep_test SOURCES sweep_file_test.cpp sweep_plan_test.cpp sweep
 target_sources(sweep_test PRIVATE sweep_paper_test.cpp sweep_results_test.cpp)
 # The number format of the sweep and bench reports (runner/report_text.h).
 target_sources(sweep_test PRIVATE report_text_test.cpp)
+# The sweep worker pool: every job once, the lowest-numbered job's error on any thread count.
+target_sources(sweep_test PRIVATE sweep_pool_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
