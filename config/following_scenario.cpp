@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/resource_estimate.h"
 #include "core/atomic_file.h"
 
 namespace satsim::config {
@@ -615,6 +616,7 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
     root.fail("lead", "random_braking.horizon_s (" + number_text(s.lead.random_braking.horizon_s) +
                           " s) must cover the longest segment (" + number_text(longest_s) + " s)");
   root.finish();
+  check_following_resources(s, root);  // what validates must also fit when it runs
   return s;
 }
 

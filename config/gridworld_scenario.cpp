@@ -1,5 +1,6 @@
 #include "config/gridworld_scenario.h"
 
+#include "config/resource_estimate.h"
 #include "core/atomic_file.h"
 #include "sim/gridworld/corridor_world.h"
 #include "sim/gridworld/grid_map.h"
@@ -169,6 +170,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
   }
   s.expectations = read_expectations(doc, root);
   root.finish();
+  check_grid_resources(s, root);  // what validates must also fit when it runs
   return s;
 }
 

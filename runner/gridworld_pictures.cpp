@@ -187,6 +187,12 @@ render::GridPictureOptions picture_options(const grid::GridMap& map) {
   return opt;
 }
 
+bool pictures_fit(const grid::GridMap& map) {
+  const render::GridPictureOptions opt = picture_options(map);
+  const render::GridLayout size = render::grid_layout(world_picture(map), opt);
+  return size.width_px + opt.colorbar_px <= 8192 && size.height_px <= 8192;
+}
+
 std::map<std::string, std::string> gridworld_pictures(const config::GridScenario& s,
                                                       const std::vector<AlgorithmResult>& results) {
   std::map<std::string, std::string> files;
@@ -196,7 +202,7 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
   const grid::GridWorld& world = worlds.front();
   const render::GridPictureOptions opt = picture_options(world.map());
   const render::GridLayout size = render::grid_layout(world_picture(world.map()), opt);
-  if (size.width_px + opt.colorbar_px > 8192 || size.height_px > 8192)
+  if (!pictures_fit(world.map()))
     throw std::runtime_error("gridworld pictures: the world is too large to draw (" + std::to_string(size.width_px) +
                              " x " + std::to_string(size.height_px) + " px)" + kPicturesOff);
   render::Renderer renderer = make_renderer(size.width_px, size.height_px);

@@ -56,6 +56,11 @@ std::vector<render::GridPicture> value_pictures(learner::Algorithm algorithm, co
 // Cell size for a map: large enough that titles fit on small maps, 8..80 px.
 render::GridPictureOptions picture_options(const grid::GridMap& map);
 
+// True when the pictures of `map` fit the renderer's 8192 px (the value picture with its
+// colour bar is the widest). config::kMaxPictureWidthCells / kMaxPictureHeightCells state
+// the same rule for scenarios, so a scenario that validates can be drawn.
+bool pictures_fit(const grid::GridMap& map);
+
 // Throws the std::runtime_error gridworld_pictures would throw when off-screen rendering
 // is unavailable. A caller with pictures on can call it before training, to fail at once
 // rather than after the run.

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config/resource_estimate.h"
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "render/png_io.h"
@@ -240,6 +241,34 @@ TEST(GridworldPictures, OffWhenTheScenarioSaysSoOrNoTablesAreKept) {
   const config::GridScenario none = figure1({{"output.tables", "\"none\""}, {"experiment.epochs", "100"}});
   EXPECT_TRUE(none.pictures);
   EXPECT_TRUE(gridworld_pictures(none, run_grid_experiment(none, {})).empty());
+}
+
+}  // namespace
+}  // namespace satsim::runner
+
+namespace satsim::runner {
+namespace {
+
+grid::GridMap open_map(int width, int height) {
+  grid::GridMap m;
+  m.width = width;
+  m.height = height;
+  m.cells.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), grid::Cell::Open);
+  m.start = 0;
+  m.goal = m.num_cells() - 1;
+  m.cells.front() = grid::Cell::Start;
+  m.cells.back() = grid::Cell::Goal;
+  return m;
+}
+
+// What validate refuses (config/resource_estimate.h) is exactly what cannot be drawn.
+TEST(GridworldPictures, FitExactlyTheWorldsTheScenarioRuleAllows) {
+  const int w = config::kMaxPictureWidthCells, h = config::kMaxPictureHeightCells;
+  EXPECT_TRUE(pictures_fit(open_map(w, h)));
+  EXPECT_FALSE(pictures_fit(open_map(w + 1, h)));
+  EXPECT_FALSE(pictures_fit(open_map(w, h + 1)));
+  EXPECT_TRUE(pictures_fit(open_map(2, 1016)));
+  EXPECT_FALSE(pictures_fit(open_map(1024, 1024)));
 }
 
 }  // namespace

@@ -1,0 +1,126 @@
+// The up-front estimates of config/resource_estimate.h, with numbers computed by hand,
+// and the located refusals of scenarios that cannot fit.
+#include "config/resource_estimate.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "config/scenario.h"
+
+namespace satsim::config {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
+
+std::string error_of(const std::string& text, const std::filesystem::path& base = kScenarios / "gridworld") {
+  try {
+    (void)load_scenario_text(text, "s.toml", base);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(GridMemoryEstimate, CountsTracesCurvesTablesAndWorldsByHand) {
+  const auto s = std::get<GridScenario>(load_scenario_text(R"(mode = "gridworld"
+[world.random]
+width = 10
+height = 10
+worlds = 3
+obstacles = 0
+[learner]
+algorithms = ["satisficing", "greedy"]
+[experiment]
+learners = 5
+epochs = 100
+test_every = 10
+)", "s.toml", "/nonexistent").spec);
+  const GridMemoryEstimate m = estimate_grid_memory(s);
+  EXPECT_EQ(m.test_points, 10);
+  EXPECT_EQ(m.learners, 15);
+  EXPECT_EQ(m.traces, 4 * 15 * (32 * 10 + 256));  // (2 algorithms + 2) x 15 learners x 576 = 34560
+  EXPECT_EQ(m.curves, 2 * 4 * 10 * 256);          // 2 algorithms x (3 worlds + 1) x 10 points = 20480
+  EXPECT_EQ(m.tables, 3 * 100 * 64);              // learner 0 of each algorithm + one in training
+  EXPECT_EQ(m.worlds, 3 * 100 * 40);
+  EXPECT_EQ(m.total(), 34560 + 20480 + 19200 + 12000);
+}
+
+TEST(FollowingEstimate, CountsStepsAndLogRowsByHand) {
+  const auto s = std::get<FollowingScenario>(load_scenario_text(R"(mode = "car_following"
+[simulation]
+dt_s = 0.0125
+train_duration_s = 100
+test_duration_s = 50
+[phases.test]
+subjects = 3
+[output]
+log_rate_hz = 10
+)", "f.toml", kScenarios / "following").spec);
+  const FollowingEstimate e = estimate_following(s);
+  EXPECT_EQ(e.train_steps, 8000);           // 100 s / 0.0125 s
+  EXPECT_EQ(e.test_steps, 2 * 3 * 4000);    // two segments of 50 s per subject
+  // A row every 8 steps (10 Hz at 80 Hz), plus the header and one spare per log.
+  EXPECT_EQ(e.log_rows, (8000 / 8 + 2) + 6 * (4000 / 8 + 2));
+  EXPECT_EQ(e.memory, 4014 * 400);
+}
+
+TEST(BytesText, RoundsToTheLargestUnit) {
+  EXPECT_EQ(bytes_text(100), "100 B");
+  EXPECT_EQ(bytes_text(1536), "1.5 KiB");
+  EXPECT_EQ(bytes_text(kMemoryBudgetBytes), "16.0 GiB");
+  EXPECT_EQ(bytes_text(300.0 * 1024 * 1024), "300 MiB");
+}
+
+TEST(ResourceCheck, RefusesTraceMemoryAtTheKeyThatDrivesIt) {
+  // 10^8 test points x 100 learners x 3 values: about 3 TiB of traces.
+  const std::string e = error_of(R"(mode = "gridworld"
+[world]
+map = "../maps/figure1.txt"
+[experiment]
+epochs = 100000000
+test_every = 1
+)");
+  EXPECT_EQ(e.rfind("s.toml:6:14: experiment.test_every: the run would need about ", 0), 0u) << e;
+  EXPECT_NE(e.find("100000000 test points"), std::string::npos) << e;
+  EXPECT_NE(e.find("satsim runs at most 16.0 GiB (our choice)"), std::string::npos) << e;
+}
+
+TEST(ResourceCheck, AcceptsTheSameRunWithFewerTestPoints) {
+  EXPECT_EQ(error_of(R"(mode = "gridworld"
+[world]
+map = "../maps/figure1.txt"
+[experiment]
+epochs = 100000000
+test_every = 1000
+)"), "(loaded)");
+}
+
+TEST(ResourceCheck, RefusesAWorldTooLargeToDrawUnlessPicturesAreOff) {
+  const std::string world = "mode = \"gridworld\"\n[world.random]\nwidth = 1009\nheight = 16\nobstacles = 0\n";
+  EXPECT_EQ(error_of(world), "s.toml:3:9: world.random.width: a world of 1009 x 16 cells is too large to draw "
+                             "(pictures fit worlds up to 1008 x 1016); set [output] pictures = false or tables = "
+                             "\"none\"");
+  EXPECT_EQ(error_of(world + "[output]\npictures = false\n"), "(loaded)");
+  EXPECT_EQ(error_of(world + "[output]\ntables = \"none\"\n"), "(loaded)");
+  EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.random]\nwidth = 1008\nheight = 1016\nobstacles = 0\n"),
+            "(loaded)");
+}
+
+TEST(ResourceCheck, RefusesCarFollowingRunsBeyondTheStepBoundOrTheLogMemory) {
+  const auto following = kScenarios / "following";
+  // 10^12 s at 120 Hz: 1.2e14 steps.
+  const std::string steps = error_of("mode = \"car_following\"\n[lead]\nprofile = \"constant\"\n"
+                                     "[simulation]\ntrain_duration_s = 1e12\n", following);
+  EXPECT_EQ(steps.rfind("s.toml:5:20: simulation.train_duration_s: the run would simulate about 1.2e+14 steps", 0),
+            0u) << steps;
+  // 10^6 s with a row every step: 1.2e8 rows, about 45 GiB.
+  const std::string logs = error_of("mode = \"car_following\"\n[lead]\nprofile = \"constant\"\n"
+                                    "[simulation]\ntrain_duration_s = 1e6\n[output]\nlog_rate_hz = 0\n", following);
+  EXPECT_EQ(logs.rfind("s.toml:7:15: output.log_rate_hz: the run would need about ", 0), 0u) << logs;
+  EXPECT_EQ(error_of("mode = \"car_following\"\n[lead]\nprofile = \"constant\"\n"
+                     "[simulation]\ntrain_duration_s = 1e6\n", following), "(loaded)");
+}
+
+}  // namespace
+}  // namespace satsim::config
