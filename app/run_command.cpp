@@ -75,10 +75,8 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
   eo.checkpoint_every_s = grid.checkpoint_every_s;
   runner::GridCheckpoint state;
   if (resume != nullptr) {
-    const std::size_t learners =
-        runner::build_worlds(grid).size() * static_cast<std::size_t>(grid.experiment.learners);
     state = runner::decode_grid_checkpoint(resume->payload, runner::checkpoint_state_path(out_dir).string(),
-                                           grid.algorithms.size(), learners);
+                                           runner::grid_checkpoint_shape(grid));
     eo.resume = &state;
   }
   if (grid.pictures && grid.tables != config::TableOutput::None)
@@ -144,10 +142,9 @@ std::string checkpoint_contents(const config::ScenarioSpec& spec, const std::fil
       runner::read_checkpoint_for(out_dir, mode_name(spec), runner::scenario_hash(spec));
   const std::string file = runner::checkpoint_state_path(out_dir).string();
   if (const auto* grid = std::get_if<config::GridScenario>(&spec)) {
-    const std::size_t learners =
-        runner::build_worlds(*grid).size() * static_cast<std::size_t>(grid->experiment.learners);
-    const auto n =
-        runner::count_learners(runner::decode_grid_checkpoint(f.payload, file, grid->algorithms.size(), learners));
+    const runner::GridCheckpointShape shape = runner::grid_checkpoint_shape(*grid);
+    const std::size_t learners = shape.learners;
+    const auto n = runner::count_learners(runner::decode_grid_checkpoint(f.payload, file, shape));
     return std::to_string(n.finished) + " of " + std::to_string(learners * grid->algorithms.size()) +
            " learners finished, " + std::to_string(n.in_progress) + " saved mid-way; no output written yet";
   }

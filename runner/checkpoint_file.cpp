@@ -15,7 +15,25 @@ namespace {
 
 constexpr std::string_view kMagic = "satsim-checkpoint";
 
+// The header lines before the checksum: everything the checksum covers except the payload.
+std::string header_text(const CheckpointFile& f) {
+  std::string out;
+  out += std::string(kMagic) + ' ' + std::to_string(kCheckpointVersion) + '\n';
+  out += "mode " + f.mode + '\n';
+  out += "scenario " + hex64(f.scenario_hash) + '\n';
+  out += "satsim " + (f.written_by.empty() ? std::string(kVersion) : f.written_by) + '\n';
+  out += "payload " + std::to_string(f.payload.size()) + '\n';
+  return out;
+}
+
 }  // namespace
+
+std::uint64_t checkpoint_checksum(std::uint64_t scenario_hash, std::string_view header, std::string_view payload) {
+  // The key: FNV-1a's offset basis moved by the scenario hash, so the same bytes under
+  // another scenario's hash have another checksum.
+  const std::uint64_t key = fnv1a64("satsim-checkpoint-key " + hex64(scenario_hash));
+  return fnv1a64(payload, fnv1a64(header, key));
+}
 
 std::uint64_t scenario_hash(const config::ScenarioSpec& spec) {
   config::ScenarioSpec normalised = spec;
@@ -109,14 +127,8 @@ Rng::State ByteReader::rng() {
 }
 
 std::string format_checkpoint(const CheckpointFile& f) {
-  std::string out;
-  out += std::string(kMagic) + ' ' + std::to_string(kCheckpointVersion) + '\n';
-  out += "mode " + f.mode + '\n';
-  out += "scenario " + hex64(f.scenario_hash) + '\n';
-  out += "satsim " + (f.written_by.empty() ? std::string(kVersion) : f.written_by) + '\n';
-  out += "payload " + std::to_string(f.payload.size()) + ' ' + hex64(fnv1a64(f.payload)) + "\n\n";
-  out += f.payload;
-  return out;
+  const std::string header = header_text(f);
+  return header + "checksum " + hex64(checkpoint_checksum(f.scenario_hash, header, f.payload)) + "\n\n" + f.payload;
 }
 
 CheckpointFile parse_checkpoint(std::string_view text, const std::string& file_name) {
@@ -124,26 +136,29 @@ CheckpointFile parse_checkpoint(std::string_view text, const std::string& file_n
   const std::size_t end = text.find("\n\n");
   if (end == std::string_view::npos) errors.fail("not a satsim checkpoint (no header)");
   std::istringstream header{std::string(text.substr(0, end))};
-  std::string magic, key, hash_text, sum_text;
-  int version = 0;
-  if (!(header >> magic >> version) || magic != kMagic) errors.fail("not a satsim checkpoint");
-  if (version != kCheckpointVersion)
-    errors.fail("format version " + std::to_string(version) + ", this satsim reads version " +
-                std::to_string(kCheckpointVersion));
+  std::string magic, key, hash_text, sum_text, version_text;
+  if (!(header >> magic >> version_text) || magic != kMagic) errors.fail("not a satsim checkpoint");
+  if (version_text != std::to_string(kCheckpointVersion))
+    errors.fail("format version " + one_line(version_text).substr(0, 20) + " (an older satsim's), this satsim reads version " +
+                std::to_string(kCheckpointVersion) + " only");
   CheckpointFile f;
   std::size_t payload_bytes = 0;
   if (!(header >> key >> f.mode) || key != "mode") errors.fail("header has no mode");
   if (!(header >> key >> hash_text) || key != "scenario") errors.fail("header has no scenario hash");
   if (!(header >> key >> f.written_by) || key != "satsim") errors.fail("header has no satsim version");
-  if (!(header >> key >> payload_bytes >> sum_text) || key != "payload") errors.fail("header has no payload size");
-  try {
-    f.scenario_hash = std::stoull(hash_text, nullptr, 16);
-  } catch (const std::exception&) {
+  if (!(header >> key >> payload_bytes) || key != "payload") errors.fail("header has no payload size");
+  if (!(header >> key >> sum_text) || key != "checksum") errors.fail("header has no checksum");
+  std::string rest;
+  if (header >> rest) errors.fail("header has more lines than a checkpoint");
+  if (hash_text.size() != 16 || hash_text.find_first_not_of("0123456789abcdef") != std::string::npos)
     errors.fail("header has a malformed scenario hash");
-  }
+  f.scenario_hash = std::stoull(hash_text, nullptr, 16);
   f.payload = std::string(text.substr(end + 2));
-  if (f.payload.size() != payload_bytes || hex64(fnv1a64(f.payload)) != sum_text)
-    errors.fail("payload is truncated or corrupt");
+  // The checksum covers every header line and the payload, keyed by the scenario hash: a
+  // changed byte anywhere, or a header moved onto another scenario's state, is refused.
+  if (f.payload.size() != payload_bytes || header_text(f) + "checksum " + sum_text + "\n\n" + f.payload != text ||
+      hex64(checkpoint_checksum(f.scenario_hash, header_text(f), f.payload)) != sum_text)
+    errors.fail("checksum does not match: the file is truncated, damaged or edited");
   return f;
 }
 

@@ -5,11 +5,12 @@
 //   state.ckpt     what was finished and where the unfinished parts stopped
 //
 // state.ckpt is self-describing: a few text lines, then a binary payload.
-//   satsim-checkpoint 1          format and version
+//   satsim-checkpoint 2          format and version (version 1 files are refused)
 //   mode gridworld               or car_following; the payload's layout
 //   scenario 0123456789abcdef    scenario_hash of the run's effective scenario
 //   satsim 0.1.0                 the version that wrote it
-//   payload 12345 fedcba9876543210   payload bytes and their FNV-1a 64 hash
+//   payload 12345                payload bytes
+//   checksum fedcba9876543210    checkpoint_checksum of the lines above and the payload
 //   <empty line, then the payload>
 // Payload numbers are little-endian; doubles are their IEEE-754 bits, so a resumed run
 // continues from exactly the same values. Both files are written atomically.
@@ -26,7 +27,13 @@
 
 namespace satsim::runner {
 
-inline constexpr int kCheckpointVersion = 1;
+inline constexpr int kCheckpointVersion = 2;
+
+// FNV-1a 64 of the header lines before the checksum, then the payload, from an offset
+// basis derived from the scenario hash: it covers the whole file, and a payload written
+// for one scenario does not check under another's hash. (Integrity, not secrecy: anyone
+// can compute it; what it refuses is damage and state pasted from another run.)
+std::uint64_t checkpoint_checksum(std::uint64_t scenario_hash, std::string_view header, std::string_view payload);
 
 // Hash of the effective scenario with the checkpoint interval set to its default: the
 // interval changes no result, so a run may be resumed with another one.

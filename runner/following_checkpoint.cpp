@@ -1,11 +1,13 @@
 #include "runner/following_checkpoint.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "runner/checkpoint_file.h"
+#include "sim/car/sensors.h"
 
 namespace satsim::runner {
 namespace {
@@ -41,6 +43,14 @@ SegmentMetrics get_metrics(ByteReader& r) {
   m.reward_fraction = r.f64();
   m.mean_headway_s = r.f64();
   m.min_gap_m = r.f64();
+  // Counts within the segment, fractions within [0, 1], every other value finite.
+  const auto fraction = [](double v) { return v >= 0.0 && v <= 1.0; };  // false for NaN
+  if (m.danger_steps > m.steps || m.collisions > m.steps || !fraction(m.danger_fraction) ||
+      !fraction(m.workload_high_fraction) || !fraction(m.haptic_on_fraction) || !fraction(m.reward_fraction))
+    r.fail("has segment metrics no segment can have");
+  for (double v : {m.duration_s, m.workload_effort_N, m.reversal_rate_per_s, m.impedance_N, m.mean_headway_s,
+                   m.min_gap_m})
+    if (!std::isfinite(v)) r.fail("has a segment metric that is not finite");
   return m;
 }
 
@@ -105,17 +115,25 @@ FollowingCheckpoint decode_following_checkpoint(const std::string& payload, cons
   if (r.u8() == 1) {
     TrainingResult t;
     const std::uint64_t states = r.u64(), actions = r.u64();
-    if (states == 0 || states > 100000 || actions == 0 || actions > learner::kMaxActions)
-      r.fail("tables of an impossible size");
+    const std::size_t want_actions = s.pedal.haptic_forces_N.size();
+    if (states != static_cast<std::uint64_t>(car::kStateCount) || actions != want_actions)
+      r.fail("has tables of " + std::to_string(states) + " states and " + std::to_string(actions) +
+             " actions; the scenario's learner has " + std::to_string(car::kStateCount) + " and " +
+             std::to_string(want_actions));
     t.tables = learner::Tables(static_cast<std::uint32_t>(states), static_cast<std::uint32_t>(actions),
                                learner::TableKind::GainLoss, 0.0);
     for (auto into : {t.tables.g_values(), t.tables.l_values()}) {
       const std::vector<double> v = r.f64s();
-      if (v.size() != into.size()) r.fail("tables of the wrong size");
+      if (v.size() != into.size()) r.fail("has tables of the wrong size");
+      for (double x : v)
+        if (!std::isfinite(x)) r.fail("has a table value that is not finite");
       std::copy(v.begin(), v.end(), into.begin());
     }
     t.decisions = r.u64();
     t.visits = r.u64s();
+    if (t.visits.size() != static_cast<std::size_t>(car::kStateCount))
+      r.fail("has visit counts of " + std::to_string(t.visits.size()) + " states, not " +
+             std::to_string(car::kStateCount));
     t.rewarded_decisions = r.u64();
     t.penalised_decisions = r.u64();
     t.metrics = get_metrics(r);

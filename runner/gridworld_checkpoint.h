@@ -43,10 +43,21 @@ struct GridCheckpoint {
 };
 
 std::string encode_grid_checkpoint(const GridCheckpoint& c);
-// Throws InputError naming `file` when the payload is damaged or does not fit the scenario
-// (`algorithms` algorithms, `learners` learners each).
-GridCheckpoint decode_grid_checkpoint(const std::string& payload, const std::string& file, std::size_t algorithms,
-                                      std::size_t learners);
+
+// What a checkpoint of a scenario must look like: every decoded value is checked against it.
+struct GridCheckpointShape {
+  std::vector<learner::TableKind> kinds;  // per algorithm of the scenario, in order
+  std::size_t learners = 0;               // worlds x experiment.learners
+  std::uint32_t states = 0;               // cells of a world: every table has this many states
+  int epochs = 0, test_every = 1;         // epochs_done is in [0, epochs]; a trace has epochs_done / test_every points
+  int test_step_cap = 0;                  // a test trial's steps and collisions are at most this
+};
+GridCheckpointShape grid_checkpoint_shape(const config::GridScenario& s);
+
+// Throws InputError naming `file` when the payload is damaged or does not fit `shape`:
+// counts, epochs, trace lengths and values, table kinds and sizes.
+GridCheckpoint decode_grid_checkpoint(const std::string& payload, const std::string& file,
+                                      const GridCheckpointShape& shape);
 
 // Learners finished and learners in all, over the algorithms of a checkpoint (for messages).
 struct GridCheckpointCounts {

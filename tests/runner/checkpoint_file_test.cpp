@@ -90,8 +90,12 @@ TEST(CheckpointFile, FormatsAReadableHeaderAndParsesItBack) {
   const CheckpointFile f{"gridworld", 0x0123456789abcdefull, "0.1.0", std::string("\x00\x01payload", 9)};
   const std::string text = format_checkpoint(f);
   EXPECT_EQ(text.substr(0, text.find("\n\n") + 2),
-            "satsim-checkpoint 1\nmode gridworld\nscenario 0123456789abcdef\nsatsim 0.1.0\npayload 9 " +
-                hex64(fnv1a64(f.payload)) + "\n\n");
+            "satsim-checkpoint 2\nmode gridworld\nscenario 0123456789abcdef\nsatsim 0.1.0\npayload 9\nchecksum " +
+                hex64(checkpoint_checksum(f.scenario_hash,
+                                          "satsim-checkpoint 2\nmode gridworld\nscenario 0123456789abcdef\n"
+                                          "satsim 0.1.0\npayload 9\n",
+                                          f.payload)) +
+                "\n\n");
   const CheckpointFile g = parse_checkpoint(text, "state.ckpt");
   EXPECT_EQ(g.mode, "gridworld");
   EXPECT_EQ(g.scenario_hash, f.scenario_hash);
@@ -101,17 +105,30 @@ TEST(CheckpointFile, FormatsAReadableHeaderAndParsesItBack) {
 
 TEST(CheckpointFile, RefusesDamagedOrForeignFiles) {
   const std::string text = format_checkpoint({"gridworld", 1, "0.1.0", "abcdef"});
+  const std::string damaged =
+      "s.ckpt: checkpoint: checksum does not match: the file is truncated, damaged or edited (rerun without "
+      "--resume to start again)";
   std::string flipped = text;
   flipped.back() = 'x';
-  EXPECT_EQ(error_of([&] { parse_checkpoint(flipped, "s.ckpt"); }),
-            "s.ckpt: checkpoint: payload is truncated or corrupt (rerun without --resume to start again)");
-  EXPECT_EQ(error_of([&] { parse_checkpoint(text.substr(0, text.size() - 1), "s.ckpt"); }),
-            "s.ckpt: checkpoint: payload is truncated or corrupt (rerun without --resume to start again)");
-  std::string v2 = text;
-  v2.replace(v2.find(" 1\n"), 3, " 2\n");
-  EXPECT_EQ(error_of([&] { parse_checkpoint(v2, "s.ckpt"); }),
-            "s.ckpt: checkpoint: format version 2, this satsim reads version 1 (rerun without --resume to start "
-            "again)");
+  EXPECT_EQ(error_of([&] { parse_checkpoint(flipped, "s.ckpt"); }), damaged);
+  EXPECT_EQ(error_of([&] { parse_checkpoint(text.substr(0, text.size() - 1), "s.ckpt"); }), damaged);
+  // The checksum covers the header: another version string, scenario hash or mode is refused
+  // even with the payload untouched.
+  std::string edited = text;
+  edited.replace(edited.find("0.1.0"), 5, "0.1.1");
+  EXPECT_EQ(error_of([&] { parse_checkpoint(edited, "s.ckpt"); }), damaged);
+  std::string moved = text;
+  moved.replace(moved.find("0000000000000001"), 16, "0000000000000002");
+  EXPECT_EQ(error_of([&] { parse_checkpoint(moved, "s.ckpt"); }), damaged);
+  // Keyed: the same payload under another scenario hash has another checksum.
+  EXPECT_NE(checkpoint_checksum(1, "h", "abcdef"), checkpoint_checksum(2, "h", "abcdef"));
+  EXPECT_NE(checkpoint_checksum(1, "h", "abcdef"), checkpoint_checksum(1, "h", "abcdeg"));
+  // A version-1 file (an older satsim's) is refused by its version.
+  const std::string v1 = "satsim-checkpoint 1\nmode gridworld\nscenario 0000000000000001\nsatsim 0.1.0\npayload 6 " +
+                         hex64(fnv1a64("abcdef")) + "\n\nabcdef";
+  EXPECT_EQ(error_of([&] { parse_checkpoint(v1, "s.ckpt"); }),
+            "s.ckpt: checkpoint: format version 1 (an older satsim's), this satsim reads version 2 only (rerun "
+            "without --resume to start again)");
   EXPECT_EQ(error_of([&] { parse_checkpoint("mode = \"gridworld\"\n\n", "s.ckpt"); }),
             "s.ckpt: checkpoint: not a satsim checkpoint (rerun without --resume to start again)");
 }

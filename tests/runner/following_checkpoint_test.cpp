@@ -163,5 +163,41 @@ TEST_F(FollowingCheckpointTest, AStopDuringTrainingKeepsNothingToContinueButSays
   expect_same_outputs(*reference_, following_outputs(*scenario_, run_following(*scenario_, again)));
 }
 
+
+std::string following_decode_error(const std::string& payload) {
+  try {
+    (void)decode_following_checkpoint(payload, "state.ckpt", load(), "/nonexistent");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(decoded)";
+}
+
+// Training tables of another size than the scenario's 81 states x 3 actions were read past
+// their end ("haptic action 1693450036"): they are refused before any value is read.
+TEST(FollowingCheckpointDecode, RefusesTablesOfAnotherSizeThanTheScenarios) {
+  for (std::uint64_t states : {1u, 10u, 82u}) {
+    ByteWriter w;
+    w.u8(1);  // training finished
+    w.u64(states);
+    w.u64(3);
+    const std::vector<double> values(states * 3, 0.5);
+    w.f64s(values);
+    w.f64s(values);
+    EXPECT_EQ(following_decode_error(w.bytes()),
+              "state.ckpt: checkpoint: has tables of " + std::to_string(states) +
+                  " states and 3 actions; the scenario's learner has 81 and 3 (rerun without --resume to start "
+                  "again)");
+  }
+  ByteWriter w;
+  w.u8(1);
+  w.u64(81);
+  w.u64(2);
+  EXPECT_EQ(following_decode_error(w.bytes()),
+            "state.ckpt: checkpoint: has tables of 81 states and 2 actions; the scenario's learner has 81 and 3 "
+            "(rerun without --resume to start again)");
+}
+
 }  // namespace
 }  // namespace satsim::runner
+

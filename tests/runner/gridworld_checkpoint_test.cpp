@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -57,8 +59,7 @@ void expect_same_results(const config::GridScenario& s, const std::vector<Algori
 
 GridCheckpoint read_back(const std::filesystem::path& dir, const config::GridScenario& s) {
   const CheckpointFile f = read_checkpoint_for(dir, "gridworld", scenario_hash(config::ScenarioSpec(s)));
-  return decode_grid_checkpoint(f.payload, "state.ckpt", s.algorithms.size(),
-                                static_cast<std::size_t>(s.experiment.learners));
+  return decode_grid_checkpoint(f.payload, "state.ckpt", grid_checkpoint_shape(s));
 }
 
 TEST(GridCheckpoint, RoundTripsSlotsTracesTablesAndRngStates) {
@@ -67,6 +68,7 @@ TEST(GridCheckpoint, RoundTripsSlotsTracesTablesAndRngStates) {
   a.wall_seconds = 1.25;
   a.learners.resize(3);
   a.learners[0].status = LearnerSlot::Status::Finished;
+  a.learners[0].progress.epochs_done = 200;
   a.learners[0].progress.trace = {{12, 10}, {1, 0}, {1, 1}, {2.5, 1.75}, 345, 2};
   a.learners[1].status = LearnerSlot::Status::InProgress;
   LearnerProgress& p = a.learners[1].progress;
@@ -85,10 +87,14 @@ TEST(GridCheckpoint, RoundTripsSlotsTracesTablesAndRngStates) {
   GridCheckpoint::Algorithm q;
   q.learners.resize(3);
   q.learners[2].status = LearnerSlot::Status::Finished;
+  q.learners[2].progress.epochs_done = 200;
+  q.learners[2].progress.trace = {{7, 7}, {0, 0}, {1, 1}, {1, 1}, 50, 0};
   q.learners[2].progress.tables = learner::Tables(5, 4, learner::TableKind::Q, -0.5);
   c.algorithms.push_back(q);
 
-  const GridCheckpoint d = decode_grid_checkpoint(encode_grid_checkpoint(c), "x", 2, 3);
+  // 200 epochs, a test point every 100, worlds of 5 cells; the second algorithm learns Q.
+  const GridCheckpointShape shape{{learner::TableKind::GainLoss, learner::TableKind::Q}, 3, 5, 200, 100, 1000};
+  const GridCheckpoint d = decode_grid_checkpoint(encode_grid_checkpoint(c), "x", shape);
   ASSERT_EQ(d.algorithms.size(), 2u);
   EXPECT_EQ(d.algorithms[0].wall_seconds, 1.25);
   EXPECT_EQ(d.algorithms[0].learners[0].status, LearnerSlot::Status::Finished);
@@ -109,8 +115,58 @@ TEST(GridCheckpoint, RoundTripsSlotsTracesTablesAndRngStates) {
   EXPECT_EQ(count_learners(d).in_progress, 1u);
 
   // A checkpoint of another shape than the scenario is refused, not misread.
-  EXPECT_THROW(decode_grid_checkpoint(encode_grid_checkpoint(c), "x", 1, 3), InputError);
-  EXPECT_THROW(decode_grid_checkpoint(encode_grid_checkpoint(c), "x", 2, 4), InputError);
+  GridCheckpointShape one_algorithm = shape, four_learners = shape;
+  one_algorithm.kinds.pop_back();
+  four_learners.learners = 4;
+  EXPECT_THROW(decode_grid_checkpoint(encode_grid_checkpoint(c), "x", one_algorithm), InputError);
+  EXPECT_THROW(decode_grid_checkpoint(encode_grid_checkpoint(c), "x", four_learners), InputError);
+}
+
+std::string decode_error(const GridCheckpoint& c, const GridCheckpointShape& shape) {
+  try {
+    (void)decode_grid_checkpoint(encode_grid_checkpoint(c), "state.ckpt", shape);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(decoded)";
+}
+
+// Forged values: each decodes to a learner the scenario could not have, and is refused.
+TEST(GridCheckpoint, RefusesEveryValueOutsideTheScenario) {
+  const GridCheckpointShape shape{{learner::TableKind::GainLoss}, 1, 5, 200, 100, 1000};
+  auto in_progress = [](int epochs_done, std::vector<double> points, std::uint32_t states) {
+    GridCheckpoint c;
+    c.algorithms.resize(1);
+    c.algorithms[0].learners.resize(1);
+    LearnerSlot& slot = c.algorithms[0].learners[0];
+    slot.status = LearnerSlot::Status::InProgress;
+    slot.progress.epochs_done = epochs_done;
+    const std::vector<double> zeros(points.size(), 0.0);
+    slot.progress.trace = {points, zeros, zeros, zeros, 0, 0};
+    slot.progress.tables = learner::Tables(states, 4, learner::TableKind::GainLoss, 1.0);
+    return c;
+  };
+  const std::string tail = " (rerun without --resume to start again)";
+  EXPECT_EQ(decode_error(in_progress(150, {3}, 5), shape), "(decoded)");
+  EXPECT_EQ(decode_error(in_progress(-1000, {}, 5), shape),
+            "state.ckpt: checkpoint: has a learner at epoch -1000; the scenario's learners run 200" + tail);
+  EXPECT_EQ(decode_error(in_progress(1000000000, {}, 5), shape),
+            "state.ckpt: checkpoint: has a learner at epoch 1000000000; the scenario's learners run 200" + tail);
+  EXPECT_EQ(decode_error(in_progress(150, {3, 3}, 5), shape),
+            "state.ckpt: checkpoint: has a learner trace of 2 test points where its epochs give 1" + tail);
+  EXPECT_EQ(decode_error(in_progress(150, {-1}, 5), shape),
+            "state.ckpt: checkpoint: has a test point (0) outside what a test trial can give" + tail);
+  EXPECT_EQ(decode_error(in_progress(150, {std::nan("")}, 5), shape),
+            "state.ckpt: checkpoint: has a test point (0) outside what a test trial can give" + tail);
+  EXPECT_EQ(decode_error(in_progress(150, {3}, 6), shape),
+            "state.ckpt: checkpoint: has tables of 6 states and 4 actions; the scenario's worlds have 5 and 4" + tail);
+  GridCheckpoint q = in_progress(150, {3}, 5);
+  q.algorithms[0].learners[0].progress.tables = learner::Tables(5, 4, learner::TableKind::Q, 1.0);
+  EXPECT_EQ(decode_error(q, shape), "state.ckpt: checkpoint: has tables of another kind than the algorithm's" + tail);
+  GridCheckpoint finished_early = in_progress(100, {3}, 5);
+  finished_early.algorithms[0].learners[0].status = LearnerSlot::Status::Finished;
+  EXPECT_EQ(decode_error(finished_early, shape),
+            "state.ckpt: checkpoint: has a learner at epoch 100; the scenario's learners run 200" + tail);
 }
 
 TEST(GridCheckpoint, AStoppedRunResumesToTheSameBytesOnAnotherThreadCount) {
