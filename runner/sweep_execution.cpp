@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/sweep_pool.h"
+#include "runner/sweep_results.h"
 
 namespace satsim::runner {
 
@@ -23,9 +24,9 @@ std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
 }
 
 std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
-  std::string out =
-      "algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
-      "worlds_converged,worlds,env_steps,capped_epochs,test_trials,capped_test_trials,steady_path_length_ci95,steady_collisions_ci95\n";
+  std::string out;
+  for (const char* column : kSweepAlgorithmsColumns) (out += out.empty() ? "" : ",") += column;
+  out += '\n';
   for (const auto& r : results)
     out += std::string(learner::algorithm_name(r.algorithm)) + ',' + csv_number(r.steady_path_length) + ',' +
            csv_number(r.steady_collisions) + ',' + csv_number(r.steady_reached_fraction) + ',' +

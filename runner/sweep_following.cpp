@@ -1,6 +1,7 @@
 #include "runner/sweep_following.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -59,8 +60,9 @@ RunMetrics read_metrics(const std::filesystem::path& run_dir) {
     }
     double v = 0;
     const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (r.ec != std::errc() || r.ptr != f.data() + f.size())
-      throw InputError({path.string(), 2, 1}, "", "not a number: '" + f + "'");
+    if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
+      throw InputError({path.string(), rows.front().line, 0}, "column " + std::to_string(out.value.size() + 1),
+                       "not a finite number: '" + one_line(f).substr(0, 40) + "'");
     out.value.emplace_back(v);
   }
   out.row += "\n";

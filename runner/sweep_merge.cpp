@@ -1,7 +1,7 @@
 #include "runner/sweep_merge.h"
 
 #include <algorithm>
-#include <charconv>
+#include <array>
 #include <cstdio>
 #include <map>
 
@@ -14,14 +14,6 @@
 
 namespace satsim::runner {
 namespace {
-
-double number(const std::string& text, const std::filesystem::path& path) {
-  double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw InputError({path.string(), 0, 0}, "", "not a number: '" + text + "'");
-  return v;
-}
 
 // One world of one run, for one algorithm.
 struct Unit {
@@ -68,8 +60,8 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   std::string csv = "index,id,replicate,seed";
   for (const auto& a : plan.axes)
     if (a != "seed") (csv += ',') += csv_field(a);
-  csv += ",algorithm,steady_path_length,steady_collisions,steady_reached_fraction,convergence_epoch_mean,"
-         "worlds_converged,worlds,env_steps,capped_epochs,test_trials,capped_test_trials,steady_path_length_ci95,steady_collisions_ci95\n";
+  for (const char* column : kSweepAlgorithmsColumns) (csv += ',') += column;
+  csv += '\n';
   std::vector<std::string> config_order, group_order;
   std::map<std::string, std::vector<std::string>> config_cells;  // configuration -> its axis values
   std::map<std::string, Arm> configs;                            // configuration + algorithm -> units
@@ -79,7 +71,12 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   std::map<std::string, Arm> group_arms;
   for (const auto& run : plan.runs) {
     const auto& rd = run_dirs[run.index];
-    for (const auto& row : read_csv_rows(rd / "sweep_algorithms.csv", 13)) {
+    const auto algorithms_file = rd / "sweep_algorithms.csv";
+    for (const auto& row : read_csv_rows(algorithms_file, kSweepAlgorithmsColumns.size())) {
+      // Every cell is checked before it is copied: a merged table holds only numbers a run wrote.
+      (void)csv_algorithm(row, 0, algorithms_file);
+      for (std::size_t i = 1; i < row.size(); ++i)
+        (void)csv_cell<double>(row, i, algorithms_file, kSweepAlgorithmsColumns[i]);
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)
@@ -110,8 +107,11 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
     }
     const auto worlds_file = rd / "sweep_worlds.csv";
     for (const auto& row : read_csv_rows(worlds_file, 7)) {
-      Unit u{run.seed, static_cast<int>(number(row[1], worlds_file)), number(row[4], worlds_file),
-             number(row[5], worlds_file), number(row[6], worlds_file)};
+      Unit u{run.seed, csv_cell<int>(row, 1, worlds_file, "world"),
+             csv_cell<double>(row, 4, worlds_file, "steady_path_length"),
+             csv_cell<double>(row, 5, worlds_file, "steady_collisions"),
+             csv_cell<double>(row, 6, worlds_file, "convergence_epoch")};
+      (void)csv_algorithm(row, 0, worlds_file);
       const std::string& algorithm = row[0];
       const std::string ckey = config_key + "\x1e" + algorithm;
       if (!configs.count(ckey)) config_arms[config_key].push_back(ckey);

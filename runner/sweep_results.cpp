@@ -1,6 +1,8 @@
 #include "runner/sweep_results.h"
 
 #include <charconv>
+#include <cmath>
+#include <type_traits>
 #include <cstdint>
 
 #include "core/atomic_file.h"
@@ -20,27 +22,12 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-template <typename T>
-T parse(const std::string& text, const std::filesystem::path& path) {
-  T v{};
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw InputError({path.string(), 0, 0}, "", "not a number: '" + text + "'");
-  return v;
-}
-
-learner::Algorithm algorithm_of(const std::string& name, const std::filesystem::path& path) {
-  const auto a = learner::parse_algorithm(name);
-  if (!a) throw InputError({path.string(), 0, 0}, "", "unknown algorithm '" + name + "'");
-  return *a;
-}
-
-AlgorithmResult& result_for(std::vector<AlgorithmResult>& rs, const std::string& name,
-                            const std::filesystem::path& path) {
-  const learner::Algorithm a = algorithm_of(name, path);
+AlgorithmResult& result_for(std::vector<AlgorithmResult>& rs, const CsvRow& row, const std::filesystem::path& path) {
+  const learner::Algorithm a = csv_algorithm(row, 0, path);
   for (auto& r : rs)
     if (r.algorithm == a) return r;
-  throw InputError({path.string(), 0, 0}, "", "algorithm '" + name + "' is not in sweep_algorithms.csv");
+  throw InputError({path.string(), row.line, 0}, "algorithm",
+                   "algorithm '" + row[0] + "' is not in sweep_algorithms.csv");
 }
 
 }  // namespace
@@ -79,67 +66,106 @@ std::vector<std::filesystem::path> finished_run_dirs(const SweepPlan& plan,
   return run_dirs;
 }
 
-std::vector<std::vector<std::string>> read_csv_rows(const std::filesystem::path& path, std::size_t columns) {
-  const std::string text = read_file(path);
-  std::vector<std::vector<std::string>> rows;
+std::vector<CsvRow> read_csv_rows(const std::filesystem::path& path, std::size_t columns) {
+  return parse_csv_rows(read_file(path), path, columns);
+}
+
+std::vector<CsvRow> parse_csv_rows(std::string_view text, const std::filesystem::path& path, std::size_t columns) {
+  std::vector<CsvRow> rows;
   std::size_t pos = 0;
   int line = 0;
   while (pos < text.size()) {
     const auto end = text.find('\n', pos);
-    const std::string l = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    const std::string l(text.substr(pos, end == std::string::npos ? std::string::npos : end - pos));
     pos = end == std::string::npos ? text.size() : end + 1;
     ++line;
     auto fields = split(l);
+    if (l.find('"') != std::string::npos)
+      throw InputError({path.string(), line, static_cast<int>(l.find('"')) + 1}, "",
+                       "a quoted field; satsim writes plain fields only");
     if (fields.size() != columns)
-      throw InputError({path.string(), line, 1}, "", "expected " + std::to_string(columns) + " columns");
-    if (line > 1) rows.push_back(std::move(fields));
+      throw InputError({path.string(), line, 1}, "", "expected " + std::to_string(columns) + " columns, found " +
+                                                         std::to_string(fields.size()));
+    if (line > 1) {
+      CsvRow row;
+      row.assign(std::make_move_iterator(fields.begin()), std::make_move_iterator(fields.end()));
+      row.line = line;
+      rows.push_back(std::move(row));
+    }
   }
+  if (line == 0) throw InputError({path.string(), 1, 0}, "", "empty file: expected a header row");
   return rows;
+}
+
+template <typename T>
+T csv_cell(const CsvRow& row, std::size_t i, const std::filesystem::path& path, std::string_view column) {
+  const std::string& text = row.at(i);
+  T v{};
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  bool ok = !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size();
+  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(v);
+  if (!ok)
+    throw InputError({path.string(), row.line, 0}, std::string(column),
+                     std::string(std::is_floating_point_v<T> ? "not a finite number" : "not an integer") + ": '" +
+                         one_line(text).substr(0, 40) + "'");
+  return v;
+}
+template double csv_cell<double>(const CsvRow&, std::size_t, const std::filesystem::path&, std::string_view);
+template int csv_cell<int>(const CsvRow&, std::size_t, const std::filesystem::path&, std::string_view);
+template std::uint64_t csv_cell<std::uint64_t>(const CsvRow&, std::size_t, const std::filesystem::path&,
+                                               std::string_view);
+
+learner::Algorithm csv_algorithm(const CsvRow& row, std::size_t i, const std::filesystem::path& path) {
+  const auto a = learner::parse_algorithm(row.at(i));
+  if (!a)
+    throw InputError({path.string(), row.line, 0}, "algorithm",
+                     "unknown algorithm '" + one_line(row.at(i)).substr(0, 40) + "'");
+  return *a;
 }
 
 std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_dir) {
   std::vector<AlgorithmResult> out;
   const auto algorithms = run_dir / "sweep_algorithms.csv";
-  for (const auto& row : read_csv_rows(algorithms, 13)) {
+  for (const auto& row : read_csv_rows(algorithms, kSweepAlgorithmsColumns.size())) {
     AlgorithmResult r;
-    r.algorithm = algorithm_of(row[0], algorithms);
-    r.steady_path_length = parse<double>(row[1], algorithms);
-    r.steady_collisions = parse<double>(row[2], algorithms);
-    r.steady_reached_fraction = parse<double>(row[3], algorithms);
-    r.convergence_epoch_mean = parse<double>(row[4], algorithms);
-    r.worlds_converged = parse<int>(row[5], algorithms);
-    r.env_steps = parse<std::uint64_t>(row[7], algorithms);
-    r.capped_epochs = parse<std::uint64_t>(row[8], algorithms);
-    r.test_trials = parse<std::uint64_t>(row[9], algorithms);
-    r.capped_test_trials = parse<std::uint64_t>(row[10], algorithms);
-    r.steady_path_length_ci95 = parse<double>(row[11], algorithms);
-    r.steady_collisions_ci95 = parse<double>(row[12], algorithms);
+    r.algorithm = csv_algorithm(row, 0, algorithms);
+    r.steady_path_length = csv_cell<double>(row, 1, algorithms, "steady_path_length");
+    r.steady_collisions = csv_cell<double>(row, 2, algorithms, "steady_collisions");
+    r.steady_reached_fraction = csv_cell<double>(row, 3, algorithms, "steady_reached_fraction");
+    r.convergence_epoch_mean = csv_cell<double>(row, 4, algorithms, "convergence_epoch_mean");
+    r.worlds_converged = csv_cell<int>(row, 5, algorithms, "worlds_converged");
+    r.env_steps = csv_cell<std::uint64_t>(row, 7, algorithms, "env_steps");
+    r.capped_epochs = csv_cell<std::uint64_t>(row, 8, algorithms, "capped_epochs");
+    r.test_trials = csv_cell<std::uint64_t>(row, 9, algorithms, "test_trials");
+    r.capped_test_trials = csv_cell<std::uint64_t>(row, 10, algorithms, "capped_test_trials");
+    r.steady_path_length_ci95 = csv_cell<double>(row, 11, algorithms, "steady_path_length_ci95");
+    r.steady_collisions_ci95 = csv_cell<double>(row, 12, algorithms, "steady_collisions_ci95");
     out.push_back(std::move(r));
   }
   const auto worlds = run_dir / "sweep_worlds.csv";
   for (const auto& row : read_csv_rows(worlds, 7)) {
     WorldResult w;
-    w.world = parse<int>(row[1], worlds);
-    w.obstacles = parse<int>(row[2], worlds);
-    w.shortest_path = parse<int>(row[3], worlds);
-    w.steady_path_length = parse<double>(row[4], worlds);
-    w.steady_collisions = parse<double>(row[5], worlds);
-    w.convergence_epoch = parse<int>(row[6], worlds);
-    result_for(out, row[0], worlds).worlds.push_back(std::move(w));
+    w.world = csv_cell<int>(row, 1, worlds, "world");
+    w.obstacles = csv_cell<int>(row, 2, worlds, "obstacles");
+    w.shortest_path = csv_cell<int>(row, 3, worlds, "shortest_path");
+    w.steady_path_length = csv_cell<double>(row, 4, worlds, "steady_path_length");
+    w.steady_collisions = csv_cell<double>(row, 5, worlds, "steady_collisions");
+    w.convergence_epoch = csv_cell<int>(row, 6, worlds, "convergence_epoch");
+    result_for(out, row, worlds).worlds.push_back(std::move(w));
   }
   const auto curve = run_dir / "curve.csv";
   for (const auto& row : read_csv_rows(curve, 10)) {
     CurvePoint c;
-    c.epoch = parse<int>(row[1], curve);
-    c.path_length_mean = parse<double>(row[2], curve);
-    c.path_length_sd = parse<double>(row[3], curve);
-    c.path_length_ci95 = parse<double>(row[4], curve);
-    c.collisions_mean = parse<double>(row[5], curve);
-    c.collisions_sd = parse<double>(row[6], curve);
-    c.collisions_ci95 = parse<double>(row[7], curve);
-    c.reached_fraction = parse<double>(row[8], curve);
-    c.exploration_set_mean = parse<double>(row[9], curve);
-    result_for(out, row[0], curve).curve.push_back(c);
+    c.epoch = csv_cell<int>(row, 1, curve, "epoch");
+    c.path_length_mean = csv_cell<double>(row, 2, curve, "path_length_mean");
+    c.path_length_sd = csv_cell<double>(row, 3, curve, "path_length_sd");
+    c.path_length_ci95 = csv_cell<double>(row, 4, curve, "path_length_ci95");
+    c.collisions_mean = csv_cell<double>(row, 5, curve, "collisions_mean");
+    c.collisions_sd = csv_cell<double>(row, 6, curve, "collisions_sd");
+    c.collisions_ci95 = csv_cell<double>(row, 7, curve, "collisions_ci95");
+    c.reached_fraction = csv_cell<double>(row, 8, curve, "reached_fraction");
+    c.exploration_set_mean = csv_cell<double>(row, 9, curve, "exploration_set_mean");
+    result_for(out, row, curve).curve.push_back(c);
   }
   return out;
 }

@@ -4,8 +4,10 @@
 // experiment returned them. `satsim merge` and `satsim bench paper` build their tables
 // from these, so a table made from shards equals one made in a single process.
 
+#include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runner/gridworld_experiment.h"
@@ -22,9 +24,32 @@ SweepPlan read_sweep_plan(const std::vector<std::filesystem::path>& dirs);
 std::vector<std::filesystem::path> finished_run_dirs(const SweepPlan& plan,
                                                      const std::vector<std::filesystem::path>& dirs);
 
+// A data row of a CSV file: its fields, and its line in the file for messages.
+struct CsvRow : std::vector<std::string> {
+  int line = 0;
+};
+
 // The data rows of a CSV file with `columns` plain (unquoted) fields a row, the header
-// checked by its field count. Throws InputError located at the bad line.
-std::vector<std::vector<std::string>> read_csv_rows(const std::filesystem::path& path, std::size_t columns);
+// checked by its field count. Throws InputError located at the bad line (a wrong field
+// count, a quoted field: satsim writes none).
+std::vector<CsvRow> read_csv_rows(const std::filesystem::path& path, std::size_t columns);
+// The same from text (`path` names it in errors).
+std::vector<CsvRow> parse_csv_rows(std::string_view text, const std::filesystem::path& path, std::size_t columns);
+
+// Field `i` of `row` as a finite number (an integer for integral T). Throws InputError
+// "file:line: column: not a number ..." naming `column`.
+template <typename T>
+T csv_cell(const CsvRow& row, std::size_t i, const std::filesystem::path& path, std::string_view column);
+
+// Field `i` of `row` as an algorithm name (learner/algorithm.h), else a located InputError.
+learner::Algorithm csv_algorithm(const CsvRow& row, std::size_t i, const std::filesystem::path& path);
+
+// The columns of a run's sweep_algorithms.csv, in order (written by sweep_algorithms_csv).
+inline constexpr std::array<const char*, 13> kSweepAlgorithmsColumns = {
+    "algorithm",          "steady_path_length", "steady_collisions",       "steady_reached_fraction",
+    "convergence_epoch_mean", "worlds_converged", "worlds",                "env_steps",
+    "capped_epochs",      "test_trials",        "capped_test_trials",      "steady_path_length_ci95",
+    "steady_collisions_ci95"};
 
 // A finished run's results, read from sweep_algorithms.csv, sweep_worlds.csv and
 // curve.csv. Numbers were written as shortest round-trip text, so every field equals

@@ -5,6 +5,10 @@
 
 #include <unistd.h>
 
+#include <functional>
+
+#include "core/atomic_file.h"
+#include "core/input_error.h"
 #include "runner/sweep_execution.h"
 #include "runner/sweep_merge.h"
 #include "runner/sweep_results.h"
@@ -88,6 +92,60 @@ TEST(SweepResults, SweepsRunAsOneAreShardedOverTheirConcatenatedRuns) {
   for (std::size_t i : {0u, 2u}) run_sweeps(parts, {2, {i, 3}, {}});
   EXPECT_EQ(finished_run_dirs(plan, {tmp.path / "a"}).size(), 16u);
   EXPECT_EQ(merge_sweep({tmp.path / "a"}).report_md, merge_sweep({tmp.path / "b"}).report_md);
+}
+
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Every cell a merge reads is located when it is bad: file, line and column name.
+TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
+  const TempDir tmp;
+  fs::create_directories(tmp.path);
+  const fs::path f = tmp.path / "sweep_worlds.csv";
+  const std::string header =
+      "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
+  auto write = [&](const std::string& rows) { write_file_atomic(f, header + rows); };
+  const std::string p = f.string();
+  write("satisficing,0,6,8,9.5,0.25,120\nsatisficing,1,6,8,nan,0.25,120\n");
+  auto rows = read_csv_rows(f, 7);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].line, 3);
+  EXPECT_EQ(csv_cell<double>(rows[0], 4, f, "steady_path_length"), 9.5);
+  EXPECT_EQ(error_of([&] { csv_cell<double>(rows[1], 4, f, "steady_path_length"); }),
+            p + ":3: steady_path_length: not a finite number: 'nan'");
+  EXPECT_EQ(error_of([&] { csv_cell<int>(rows[0], 4, f, "world"); }), p + ":2: world: not an integer: '9.5'");
+  write("sarsa,0,6,8,9.5,0.25,120\n");
+  rows = read_csv_rows(f, 7);
+  EXPECT_EQ(error_of([&] { csv_algorithm(rows[0], 0, f); }), p + ":2: algorithm: unknown algorithm 'sarsa'");
+  write("satisficing,0,6,8,9.5,0.25\n");
+  EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":2:1: expected 7 columns, found 6");
+  write("\"satisficing\",0,6,8,9.5,0.25,120\n");
+  EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":2:1: a quoted field; satsim writes plain fields only");
+  write_file_atomic(f, "");
+  EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":1: empty file: expected a header row");
+}
+
+TEST(SweepResultsCsv, MergeRefusesANanInARunsWorldsWithItsLine) {
+  const TempDir tmp;
+  const SweepSpec spec = read_sweep_file(kTiny);
+  const SweepPlan plan = expand_sweep(spec);
+  run_sweep(plan, load_sweep_scenarios(spec, plan), tmp.path, SweepRunOptions{});
+  const fs::path worlds = tmp.path / "runs" / plan.runs[0].id / "sweep_worlds.csv";
+  std::string text = read_file(worlds);
+  const std::size_t line3 = text.find('\n', text.find('\n') + 1) + 1;  // the second data row
+  std::size_t at = line3;
+  for (int comma = 0; comma < 4; ++comma) at = text.find(',', at) + 1;
+  text.replace(at, text.find(',', at) - at, "nan");
+  write_file_atomic(worlds, text);
+  EXPECT_EQ(error_of([&] { merge_sweep({tmp.path}); }),
+            worlds.string() + ":3: steady_path_length: not a finite number: 'nan'");
 }
 
 }  // namespace
