@@ -3,6 +3,8 @@
 // drawn, and all pictures are written at the end (runner::OutputSet), so a bad log or a
 // failed render leaves DIR as it was.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <new>
@@ -14,19 +16,53 @@
 #include "runner/episode_pictures.h"
 #include "runner/output_set.h"
 #include "sim/car/step_log.h"
+#include "sim/car/step_log_check.h"
 
 namespace satsim::app {
 namespace {
 
-// A log the renderer can draw: at least one step, times never decreasing.
+// The most pictures one `satsim render` draws: 10 000 (our choice; at 640 x 360 about 15 ms
+// each, so under three minutes), counting snapshots (periodic and events) and filmstrips.
+// A log's length alone costs little: 10^6 rows with 1806 pictures drew in 31 s, most of it
+// the pictures (resizing thumbnails, PNG), the parse and checks about a second.
+constexpr double kMaxPictures = 10000;
+
+std::string number_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// A log the renderer can draw: at least one step, every value one a simulation can log
+// (sim/car/step_log_check.h), times strictly increasing.
 std::vector<car::StepRecord> read_log(const std::string& file) {
   // A log is a run's own output, so it may be larger than a hand-written input.
   std::vector<car::StepRecord> records = car::parse_step_csv(read_file(file, kMaxStateBytes), file);
   if (records.empty()) throw InputError({file, 2, 0}, "", "the log has a header but no steps");
-  for (std::size_t i = 1; i < records.size(); ++i)
-    if (records[i].time_s < records[i - 1].time_s)
-      throw InputError({file, static_cast<int>(i) + 2, 1}, "time_s", "steps are not in time order");
+  car::check_step_log(records, file);
   return records;
+}
+
+// Refuses, before anything is drawn, a log and --every that would draw more than
+// kMaxPictures pictures: the periodic snapshots are counted first (a tiny --every would
+// make even the plan endless), then the plan itself (render/episode.h) and the filmstrips.
+void check_picture_count(const std::vector<car::StepRecord>& records, const std::string& file,
+                         const RenderOptions& options, const render::EpisodeRenderOptions& episode) {
+  const double first = records.front().time_s, last = records.back().time_s;
+  // The plan walks its periodic times from 0 s to the last time.
+  const double periodic = options.every_s > 0 ? std::floor(last / options.every_s) + 1 : 0;
+  if (periodic > kMaxPictures)
+    throw InputError({"<command line>", 0, 0}, "--every",
+                     "a snapshot every " + number_text(options.every_s) + " s up to the " + number_text(last) +
+                         " s of " + file + " is " + number_text(periodic) + " snapshots; at most " +
+                         number_text(kMaxPictures) + " (our choice)");
+  const double filmstrips = std::floor(last / episode.segment_s) - std::floor(first / episode.segment_s) + 1;
+  const double pictures = static_cast<double>(render::plan_snapshots(records, episode).size()) + filmstrips;
+  if (pictures > kMaxPictures)
+    throw InputError({file, 0, 0}, "time_s",
+                     "the log's " + number_text(last - first) + " s would be " + number_text(pictures) +
+                         " pictures with --every " + number_text(options.every_s) + "; at most " +
+                         number_text(kMaxPictures) + " (our choice): render a part of it or a larger --every");
 }
 
 }  // namespace
@@ -51,13 +87,26 @@ int render_command(const RenderOptions& options) {
     return kExitBadInput;
   }
 
+  render::EpisodeRenderOptions episode;
+  try {
+    // A snapshot's thumbnail on a filmstrip is 320 px wide: bounded proportions keep the
+    // filmstrip within the renderer's 8192 px.
+    if (options.height_px > 3 * options.width_px || options.width_px > 20 * options.height_px)
+      throw InputError({"<command line>", 0, 0}, "--height",
+                       "a snapshot of " + std::to_string(options.width_px) + " x " + std::to_string(options.height_px) +
+                           " px is out of proportion: the height must be within width / 20 .. 3 x width");
+    episode.snapshot_every_s = options.every_s;
+    for (std::size_t i = 0; i < logs.size(); ++i) check_picture_count(logs[i], options.logs[i], options, episode);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  }
   const auto camera = render::camera_kind(options.camera);
   if (!camera) {  // main.cpp checks the flag too; this keeps the function safe on its own
     std::fprintf(stderr, "<command line>: --camera: must be chase, side or top, got '%s'\n",
                  one_line(options.camera).c_str());
     return kExitBadInput;
   }
-  render::EpisodeRenderOptions episode;
   episode.snapshot_every_s = options.every_s;
   episode.scene.camera = *camera;
   episode.scene.width_px = options.width_px;

@@ -11,6 +11,7 @@ add_library(satsim_car STATIC
   distraction.cpp
   comfort.cpp
   step_log.cpp
+  step_log_check.cpp
   driver.cpp
   driver_synthetic.cpp
   driver_scripted.cpp
