@@ -17,6 +17,7 @@ namespace {
 // An axis may not expand to more values than this (a typo in a step should not
 // plan millions of runs).
 constexpr std::int64_t kMaxAxisValues = 100000;
+constexpr std::int64_t kMaxSweepRuns = 1000000;  // the product of the axes and seeds
 
 struct Reader {
   std::string file;
@@ -203,6 +204,22 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
   for (const auto& a : spec.axes)
     if (a.key == "seed" && spec.seeds_given && spec.seeds > 1)
       throw InputError(a.where, "seed", "an axis of seeds and seeds > 1 do not combine");
+  // Each axis is capped, and so is their product: a plan lists every run (about 200 bytes
+  // each, and a folder per run), so 10^6 runs is a plan of hundreds of MB already.
+  double runs = spec.seeds;
+  std::string factors;
+  for (const auto& a : spec.axes) {
+    runs *= static_cast<double>(a.values.size());
+    factors += std::to_string(a.values.size()) + " " + a.key + " x ";
+  }
+  factors += std::to_string(spec.seeds) + " seed" + (spec.seeds == 1 ? "" : "s");
+  if (runs > static_cast<double>(kMaxSweepRuns)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.0f", runs);
+    throw InputError(spec.axes.empty() ? InputLocation{file_name, 1, 1} : spec.axes.back().where, "axes",
+                     std::string("the sweep has ") + count + " runs (" + factors + "); at most " +
+                         std::to_string(kMaxSweepRuns) + " (our choice): split it into several sweeps");
+  }
   if (spec.axes.empty() && spec.seeds == 1) {
     const toml::node* n = root.get("axes");
     throw InputError(n != nullptr ? rd.at(*n) : InputLocation{file_name, 1, 1}, "axes",
