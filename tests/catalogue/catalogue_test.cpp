@@ -155,6 +155,36 @@ std::vector<CommandCase> command_cases() {
        "<command line>: --out: cannot create /proc/merged: the file system takes no new files there"},
       {"merge {T}/file", "<command line>: dirs: {T}/file is a file, not a folder"},
       {"merge {T} --out ''", "satsim: --out: must not be empty (see satsim --help)"},
+      // What validates must run: a world too large to draw, and runs that cannot fit in memory.
+      {"validate resources_world_too_large_to_draw.toml",
+       "resources_world_too_large_to_draw.toml:4:9: world.random.width: a world of 1024 x 1024 cells is too large "
+       "to draw (pictures fit worlds up to 1008 x 1016); set [output] pictures = false or tables = \"none\""},
+      {"validate resources_test_every_epoch.toml",
+       "resources_test_every_epoch.toml:7:14: experiment.test_every: the run would need about 942 GiB of memory for "
+       "its test traces (100000000 test points (experiment.epochs / experiment.test_every) x 100 learners "
+       "(world.random.worlds x experiment.learners) x 1 algorithm x 32 bytes); satsim runs at most 16.0 GiB (our "
+       "choice)"},
+      // Each sweep axis is capped, and so is the product of the axes and the seeds.
+      {"sweep sweeps/too_many_runs.toml --out {T}/out",
+       "sweeps/too_many_runs.toml:6:19: axes: the sweep has 1000009991000 runs (99991 world.rc x 10001 "
+       "learner.gamma x 1000 seeds); at most 1000000 (our choice): split it into several sweeps"},
+      // Step logs are checked column by column before anything is drawn.
+      {"render logs/nan_cell.csv --out {T}/out", "logs/nan_cell.csv:5: ego_speed_mps: must be a finite number, got nan"},
+      {"render logs/inf_time.csv --out {T}/out", "logs/inf_time.csv:122: time_s: must be a finite number, got inf"},
+      {"render logs/time_1e9.csv --out {T}/out", "logs/time_1e9.csv:122: time_s: must be in [0, 1e6] s, got 1e+09"},
+      {"render logs/first_time_negative.csv --out {T}/out",
+       "logs/first_time_negative.csv:2: time_s: must be in [0, 1e6] s, got -1e+12"},
+      {"render logs/time_repeated.csv --out {T}/out",
+       "logs/time_repeated.csv:4: time_s: must be later than the row before (0.1), got 0.1"},
+      {"render logs/bin_999999.csv --out {T}/out", "logs/bin_999999.csv:4: headway_bin: must be in [0, 8], got 999999"},
+      {"render logs/action_min_int.csv --out {T}/out",
+       "logs/action_min_int.csv:4: action: must be in [0, 2], got -2147483648"},
+      {"render logs/ok.csv --out {T}/out --every 1e-300",
+       "<command line>: --every: a snapshot every 1e-300 s up to the 12 s of logs/ok.csv is 1.2e+301 snapshots; at "
+       "most 10000 (our choice)"},
+      {"render logs/ok.csv --out {T}/out --width 16 --height 8192",
+       "<command line>: --height: a snapshot of 16 x 8192 px is out of proportion: the height must be within width "
+       "/ 20 .. 3 x width"},
   };
 }
 
@@ -210,7 +240,7 @@ std::string command_name(const testing::TestParamInfo<CommandCase>& info) {
 INSTANTIATE_TEST_SUITE_P(Generated, Commands, testing::ValuesIn(command_cases()), command_name);
 
 // Running out of memory is a failure of the run (exit 1, one line), never an abort and
-// never "bad input" (validate said exit 2): 100 000 random worlds of 1024 x 1024 cells
+// never "bad input" (validate said exit 2): 100 random worlds of 1024 x 1024 cells
 // under a 1.5 GB address-space limit.
 TEST(OutOfMemory, IsExitOneWithOneLine) {
 #if defined(__SANITIZE_ADDRESS__)
@@ -221,8 +251,10 @@ TEST(OutOfMemory, IsExitOneWithOneLine) {
   char templ[] = "/tmp/satsim-catalogue-XXXXXX";
   ASSERT_NE(::mkdtemp(templ), nullptr);
   const std::filesystem::path tmp(templ);
+  // 100 worlds of 1024 x 1024 cells: about 4 GiB, within the 16 GiB estimate budget (so
+  // validate does not refuse it as bad input) and beyond the address-space limit.
   { std::ofstream(tmp / "huge.toml") << "mode = \"gridworld\"\n[world.random]\nwidth = 1024\nheight = 1024\n"
-                                         "worlds = 100000\nobstacles = 0\n"; }
+                                         "worlds = 100\nobstacles = 0\n[output]\npictures = false\n"; }
   for (const std::string sub : {"validate", "run"}) {
     const std::string out = sub == "run" ? " --out " + quoted((tmp / "out").string()) + " --quiet" : "";
     const std::string command = "ulimit -v 1500000 && " + quoted(SATSIM_EXE) + " " + sub + " " +
