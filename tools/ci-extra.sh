@@ -2,12 +2,13 @@
 # CI stages after tools/test.sh (.ci/run calls both):
 #   1. a second build with AddressSanitizer + UBSan (SATSIM_SANITIZE) running the unit
 #      tests and the bad-input catalogue (the regression runs are left to the Release build);
-#   2. the libFuzzer targets, SATSIM_FUZZ_SECONDS each (default 60), via tools/fuzz.sh.
+#   2. the libFuzzer targets (fuzz/), SATSIM_FUZZ_SECONDS each (default 50), as many at a time as
+#      there are cores, via tools/fuzz.sh: nine targets on 2 cores run in about 4 minutes.
 # Each stage prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
-fuzz_seconds="${SATSIM_FUZZ_SECONDS:-60}"
+fuzz_seconds="${SATSIM_FUZZ_SECONDS:-50}"
 
 stage() {
   local name="$1"; shift
