@@ -271,6 +271,62 @@ TEST(OutOfMemory, IsExitOneWithOneLine) {
   std::filesystem::remove_all(tmp);
 }
 
+// `satsim merge` over a finished sweep whose run CSVs were damaged: each damage is refused
+// with its file, line and column, exit 2, and the sweep folder is left as it was (merge
+// writes results.csv and report.md only when every cell has been read).
+TEST(MergeOfDamagedRuns, IsRefusedAtTheLineAndColumn) {
+  char templ[] = "/tmp/satsim-catalogue-XXXXXX";
+  ASSERT_NE(::mkdtemp(templ), nullptr);
+  const std::filesystem::path tmp(templ), sweep = tmp / "sweep";
+  const std::string tiny = (std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios/sweeps/tiny.toml").string();
+  ASSERT_EQ(std::system((quoted(SATSIM_EXE) + " sweep " + quoted(tiny) + " --out " + quoted(sweep.string()) +
+                         " --quiet >/dev/null 2>&1").c_str()),
+            0);
+  std::filesystem::path run;
+  for (const auto& entry : std::filesystem::directory_iterator(sweep / "runs"))
+    if (run.empty() || entry.path() < run) run = entry.path();
+  const std::filesystem::path worlds = run / "sweep_worlds.csv", algorithms = run / "sweep_algorithms.csv";
+  const std::string worlds_text = read_all(worlds), algorithms_text = read_all(algorithms);
+  // Replaces field `field` of line `line` (1-based) of `text`.
+  auto with_field = [](std::string text, int line, int field, const std::string& value) {
+    std::size_t at = 0;
+    for (int l = 1; l < line; ++l) at = text.find('\n', at) + 1;
+    for (int f = 0; f < field; ++f) at = text.find(',', at) + 1;
+    const std::size_t end = std::min(text.find(',', at), text.find('\n', at));
+    return text.replace(at, end - at, value);
+  };
+  struct Damage {
+    std::filesystem::path file;
+    std::string text, expected;
+  };
+  const std::vector<Damage> damages = {
+      {worlds, with_field(worlds_text, 3, 4, "nan"), worlds.string() + ":3: steady_path_length: not a finite number: 'nan'"},
+      {worlds, with_field(worlds_text, 2, 1, "x1"), worlds.string() + ":2: world: not an integer: 'x1'"},
+      {worlds, with_field(worlds_text, 2, 0, "sarsa"), worlds.string() + ":2: algorithm: unknown algorithm 'sarsa'"},
+      {worlds, with_field(worlds_text, 2, 0, "\"satisficing\""),
+       worlds.string() + ":2:1: a quoted field; satsim writes plain fields only"},
+      {worlds, with_field(worlds_text, 2, 6, "1,2"), worlds.string() + ":2:1: expected 7 columns, found 8"},
+      {algorithms, with_field(algorithms_text, 2, 0, "sarsa"),
+       algorithms.string() + ":2: algorithm: unknown algorithm 'sarsa'"},
+      {algorithms, with_field(algorithms_text, 2, 1, "inf"),
+       algorithms.string() + ":2: steady_path_length: not a finite number: 'inf'"},
+  };
+  for (const Damage& d : damages) {
+    { std::ofstream(d.file, std::ios::binary) << d.text; }
+    const auto before = listing(sweep);
+    const std::string command = quoted(SATSIM_EXE) + " merge " + quoted(sweep.string()) + " >/dev/null 2>" +
+                                quoted((tmp / "stderr").string());
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << command;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << d.expected;
+    EXPECT_EQ(read_all(tmp / "stderr"), d.expected + "\n");
+    EXPECT_EQ(listing(sweep), before) << "a refused merge wrote into the sweep folder";
+    { std::ofstream(worlds, std::ios::binary) << worlds_text; }
+    { std::ofstream(algorithms, std::ios::binary) << algorithms_text; }
+  }
+  std::filesystem::remove_all(tmp);
+}
+
 // Root may write into a folder without write permission, so this case needs another user.
 TEST(ReadOnlyOut, IsRefusedBeforeAnyWork) {
   if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
