@@ -104,6 +104,14 @@ FollowingEstimate estimate_following(const FollowingScenario& s) {
   if (tests && s.output.segment_logs)
     e.log_rows += 2.0 * s.phases.subjects * (std::floor(std::round(s.phases.test_duration_s / dt) / every) + 2);
   e.memory = e.log_rows * 200 * 2;
+  if (s.lead.kind == LeadSpec::Kind::RandomBraking) {
+    const car::RandomBrakingParams& p = s.lead.random_braking;
+    e.lead_knots = 1 + 4 * std::ceil(p.horizon_s / p.interval_min_s);
+  } else if (s.lead.kind == LeadSpec::Kind::StopAndGo) {
+    const car::StopAndGoParams& p = s.lead.stop_and_go;
+    const double ramps = (p.high_speed_mps - p.low_speed_mps) * (1 / p.decel_mps2 + 1 / p.accel_mps2);
+    e.lead_knots = 1 + 4 * std::ceil(p.horizon_s / (p.cruise_s + p.stop_s + ramps));
+  }
   return e;
 }
 
@@ -150,6 +158,14 @@ void check_following_resources(const FollowingScenario& s, Section& root) {
                   "the run would simulate about " + count_text(e.steps()) +
                       " steps (simulation.train_duration_s + 2 x phases.test.subjects x test_duration_s, over "
                       "dt_s); satsim simulates at most " + count_text(kMaxSimulatedSteps) + " (our choice)");
+  if (e.lead_knots > kMaxLeadKnots) {
+    const bool braking = s.lead.kind == LeadSpec::Kind::RandomBraking;
+    fail_at_first(root, {{braking ? "lead.random_braking" : "lead.stop_and_go", braking ? "interval_min_s" : "cruise_s"},
+                         {braking ? "lead.random_braking" : "lead.stop_and_go", "horizon_s"}},
+                  "the lead profile would lay out about " + count_text(e.lead_knots) + " speed knots (" +
+                      std::string(braking ? "4 x horizon_s / interval_min_s" : "4 x horizon_s / one cycle") +
+                      "); satsim lays out at most " + count_text(kMaxLeadKnots) + " (our choice)");
+  }
   if (e.memory > kMemoryBudgetBytes)
     fail_at_first(root, {{"output", "log_rate_hz"}, {"simulation", "train_duration_s"},
                          {"simulation", "test_duration_s"}, {"output", "segment_logs"}},

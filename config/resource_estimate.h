@@ -21,6 +21,11 @@ inline constexpr double kMemoryBudgetBytes = 16.0 * 1024 * 1024 * 1024;
 // days at the simulator's 10^5 steps a second).
 inline constexpr double kMaxSimulatedSteps = 1e11;
 
+// The most speed knots a lead profile may lay out: 10^7 (our choice; 160 MB, and a profile
+// is laid out again for every segment). A tiny interval or cycle over a long horizon would
+// otherwise take forever to lay out.
+inline constexpr double kMaxLeadKnots = 1e7;
+
 // Gridworld pictures draw every cell 8 px or more, at most 8192 px across: worlds up to
 // this many cells wide and high fit (runner/gridworld_pictures.h checks the same rule).
 inline constexpr int kMaxPictureWidthCells = 1008;
@@ -45,6 +50,8 @@ struct FollowingEstimate {
   double test_steps = 0;   // 2 segments x subjects x test_duration_s / dt_s when testing runs, else 0
   double log_rows = 0;     // rows of the training log and (output.segment_logs) the segment logs
   double memory = 0;       // log_rows x 200 bytes x 2: the log text and its copy among the outputs
+  double lead_knots = 0;   // knots of one lead profile: random braking 1 + 4 x horizon / interval_min_s,
+                           // stop-and-go 1 + 4 x horizon / (one cycle's cruise, stop and ramps)
   double steps() const { return train_steps + test_steps; }
 };
 FollowingEstimate estimate_following(const FollowingScenario& s);

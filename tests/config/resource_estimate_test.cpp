@@ -2,6 +2,7 @@
 // and the located refusals of scenarios that cannot fit.
 #include "config/resource_estimate.h"
 
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,23 @@ TEST(ResourceCheck, RefusesCarFollowingRunsBeyondTheStepBoundOrTheLogMemory) {
   EXPECT_EQ(logs.rfind("s.toml:7:15: output.log_rate_hz: the run would need about ", 0), 0u) << logs;
   EXPECT_EQ(error_of("mode = \"car_following\"\n[lead]\nprofile = \"constant\"\n"
                      "[simulation]\ntrain_duration_s = 1e6\n", following), "(loaded)");
+}
+
+TEST(ResourceCheck, RefusesLeadProfilesOfTooManyKnots) {
+  const auto following = kScenarios / "following";
+  // 3600 s of random braking at least every 1e-6 s: 1 + 4 x 3.6e9 knots.
+  EXPECT_EQ(error_of("mode = \"car_following\"\n[lead.random_braking]\ninterval_min_s = 1e-6\n", following),
+            "s.toml:3:18: lead.random_braking.interval_min_s: the lead profile would lay out about 1.44e+10 speed "
+            "knots (4 x horizon_s / interval_min_s); satsim lays out at most 10000000 (our choice)");
+  // A stop-and-go cycle of 1e-300 s (no ramps: high = low speed) would never reach the horizon.
+  EXPECT_NE(error_of("mode = \"car_following\"\n[lead]\nprofile = \"stop_and_go\"\n[lead.stop_and_go]\n"
+                     "cruise_s = 1e-300\nstop_s = 0\nlow_speed_mps = 15\n", following)
+                .find("lead.stop_and_go.cruise_s: the lead profile would lay out about "),
+            std::string::npos);
+  const auto s = std::get<FollowingScenario>(
+      load_scenario_text("mode = \"car_following\"\n[lead]\nprofile = \"stop_and_go\"\n", "f.toml", following).spec);
+  // Defaults: 15 -> 0 m/s at 2 and 1.5 m/s^2 (7.5 + 10 s of ramps), 20 s cruise, 5 s stop: 42.5 s a cycle.
+  EXPECT_EQ(estimate_following(s).lead_knots, 1 + 4 * std::ceil(3600 / 42.5));
 }
 
 }  // namespace
