@@ -21,6 +21,12 @@ std::string count_text(double v) {
   return buf;
 }
 
+std::string real_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 // The section at a dotted path under `root` ("world.random"), or nullopt.
 std::optional<Section> section_at(Section& root, const std::string& path) {
   std::optional<Section> at;
@@ -137,9 +143,9 @@ void check_grid_resources(const GridScenario& s, Section& root) {
                          {"world.random", "worlds"}},
                   head + " for its test traces (" + count_text(m.test_points) +
                       " test points (experiment.epochs / experiment.test_every) x " + count_text(m.learners) +
-                      " learners (world.random.worlds x experiment.learners) x " +
-                      std::to_string(s.algorithms.size()) + " algorithm" + (s.algorithms.size() == 1 ? "" : "s") +
-                      " x 32 bytes); " + budget_text());
+                      " learners (worlds x experiment.learners) x (" + std::to_string(s.algorithms.size()) +
+                      " algorithm" + (s.algorithms.size() == 1 ? "" : "s") + " + 2 copies) x 32 bytes); " +
+                      budget_text());
   }
   if (largest == m.tables)
     fail_at_first(root, {{"output", "tables"}, {"experiment", "learners"}},
@@ -158,6 +164,20 @@ void check_following_resources(const FollowingScenario& s, Section& root) {
                   "the run would simulate about " + count_text(e.steps()) +
                       " steps (simulation.train_duration_s + 2 x phases.test.subjects x test_duration_s, over "
                       "dt_s); satsim simulates at most " + count_text(kMaxSimulatedSteps) + " (our choice)");
+  if (s.render.enabled && s.render.subjects > 0 && s.phases.run != PhaseSpec::Run::Train) {
+    const RenderSpec& r = s.render;
+    if (r.height > 3 * r.width || r.width > 20 * r.height)
+      fail_at_first(root, {{"render", "height"}, {"render", "width"}},
+                    "a snapshot of " + std::to_string(r.width) + " x " + std::to_string(r.height) +
+                        " px is out of proportion: the height must be within width / 20 .. 3 x width");
+    const double snapshots =
+        2.0 * std::min(r.subjects, s.phases.subjects) * (std::floor(s.phases.test_duration_s / r.every_s) + 1);
+    if (snapshots > kMaxRenderedSnapshots)
+      fail_at_first(root, {{"render", "every_s"}, {"simulation", "test_duration_s"}, {"render", "subjects"}},
+                    "a snapshot every " + real_text(r.every_s) + " s is about " + count_text(snapshots) +
+                        " snapshots of the rendered segments; satsim draws at most " +
+                        count_text(kMaxRenderedSnapshots) + " (our choice)");
+  }
   if (e.lead_knots > kMaxLeadKnots) {
     const bool braking = s.lead.kind == LeadSpec::Kind::RandomBraking;
     fail_at_first(root, {{braking ? "lead.random_braking" : "lead.stop_and_go", braking ? "interval_min_s" : "cruise_s"},

@@ -26,6 +26,11 @@ inline constexpr double kMaxSimulatedSteps = 1e11;
 // otherwise take forever to lay out.
 inline constexpr double kMaxLeadKnots = 1e7;
 
+// The most pictures a car-following run's [render] may draw: 10 000 periodic snapshots over
+// the rendered segments (our choice; `satsim render` has the same bound). Snapshot heights
+// are within width / 20 .. 3 x width, so a filmstrip of 320 px thumbnails fits 8192 px.
+inline constexpr double kMaxRenderedSnapshots = 1e4;
+
 // Gridworld pictures draw every cell 8 px or more, at most 8192 px across: worlds up to
 // this many cells wide and high fit (runner/gridworld_pictures.h checks the same rule).
 inline constexpr int kMaxPictureWidthCells = 1008;

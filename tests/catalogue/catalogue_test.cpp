@@ -162,7 +162,7 @@ std::vector<CommandCase> command_cases() {
       {"validate resources_test_every_epoch.toml",
        "resources_test_every_epoch.toml:7:14: experiment.test_every: the run would need about 942 GiB of memory for "
        "its test traces (100000000 test points (experiment.epochs / experiment.test_every) x 100 learners "
-       "(world.random.worlds x experiment.learners) x 1 algorithm x 32 bytes); satsim runs at most 16.0 GiB (our "
+       "(worlds x experiment.learners) x (1 algorithm + 2 copies) x 32 bytes); satsim runs at most 16.0 GiB (our "
        "choice)"},
       // Each sweep axis is capped, and so is the product of the axes and the seeds.
       {"sweep sweeps/too_many_runs.toml --out {T}/out",

@@ -140,5 +140,18 @@ TEST(ResourceCheck, RefusesLeadProfilesOfTooManyKnots) {
   EXPECT_EQ(estimate_following(s).lead_knots, 1 + 4 * std::ceil(3600 / 42.5));
 }
 
+TEST(ResourceCheck, RefusesRenderedSegmentsOfTooManyOrOddSnapshots) {
+  const auto following = kScenarios / "following";
+  const std::string base = "mode = \"car_following\"\n[simulation]\ntest_duration_s = 600\n[render]\nenabled = true\n";
+  // Two 600 s segments of one subject, a snapshot every 0.1 s: 2 x 6001.
+  EXPECT_EQ(error_of(base + "every_s = 0.1\n", following),
+            "s.toml:6:11: render.every_s: a snapshot every 0.1 s is about 12002 snapshots of the rendered segments; "
+            "satsim draws at most 10000 (our choice)");
+  EXPECT_EQ(error_of(base + "every_s = 0.125\n", following), "(loaded)");  // 2 x 4801
+  EXPECT_EQ(error_of(base + "width = 16\nheight = 8192\n", following),
+            "s.toml:7:10: render.height: a snapshot of 16 x 8192 px is out of proportion: the height must be within "
+            "width / 20 .. 3 x width");
+}
+
 }  // namespace
 }  // namespace satsim::config

@@ -14,6 +14,7 @@ satsim_add_test(sim_test
     population_test.cpp
     comfort_test.cpp
     step_log_test.cpp
+    step_log_check_test.cpp
     car_following_sim_test.cpp
     finite_check_test.cpp
   LIBS satsim_car)
