@@ -166,11 +166,13 @@ int bench_paper_command(const BenchPaperOptions& o) {
         flag_error("--from", "reports a finished folder at its own scale (its bench_paper.toml); give no --learners, "
                              "--epochs, --sections, --shard or --emit");
       const std::vector<std::filesystem::path> dirs(o.from.begin(), o.from.end());
+      if (!o.out_dir.empty()) runner::check_output_folder(o.out_dir, "--out");  // before the folders are read
       report(dirs, o.out_dir.empty() ? dirs.front() : std::filesystem::path(o.out_dir), !o.quiet);
       return kExitOk;
     }
     const runner::PaperScale scale = scale_of(o);
     const std::filesystem::path out = std::filesystem::path(o.out_dir.empty() ? kDefaultOut : o.out_dir);
+    runner::check_output_folder(out, "--out");  // before any work, as `run` does
     runner::Shard shard;
     if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
     if (!o.emit.empty() && !o.shard.empty()) flag_error("--emit", "writes the script of every shard; drop --shard");

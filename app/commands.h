@@ -15,7 +15,8 @@ inline constexpr int kExitBadInput = 2;
 
 struct RunOptions {
   std::string file;                     // empty with resume_dir: resume_dir/checkpoint/scenario.toml
-  std::string out_dir;                  // default: out/<scenario file stem>, or resume_dir
+  std::string out_dir;                  // default: runner::default_out_dir(file), or resume_dir
+  bool force = false;                   // replace a folder holding another scenario's run
   int threads = 0;                      // 0 = all cores
   std::optional<std::uint64_t> seed;    // overrides the scenario's seed
   std::vector<std::string> overrides;   // "key.path=value"

@@ -79,7 +79,11 @@ int main(int argc, char** argv) {
   std::string run_policy, run_phase;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario headless and write its outputs");
   run_cmd->add_option("file", run.file, "Scenario file (TOML); may be left out with --resume");
-  run_cmd->add_option("--out", run.out_dir, "Output folder (default: out/<scenario name>)")->check(kNonEmpty);
+  run_cmd->add_option("--out", run.out_dir,
+                      "Output folder, replaced whole at the end (default: out/<path below scenarios/ without .toml>, "
+                      "or out/<file stem>)")
+      ->check(kNonEmpty);
+  run_cmd->add_flag("--force", run.force, "Replace an --out folder that holds another scenario's run");
   run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024))->check(kDecimal);
   std::string run_seed;  // parsed below: CLI11 would read "-3" as 2^64 - 3

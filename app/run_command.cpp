@@ -21,6 +21,7 @@
 #include "runner/gridworld_outputs.h"
 #include "runner/gridworld_pictures.h"
 #include "runner/output_set.h"
+#include "runner/run_folder.h"
 
 namespace satsim::app {
 
@@ -67,7 +68,7 @@ std::function<void(std::size_t, std::size_t)> subject_progress(bool quiet) {
 }
 
 void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir,
-              const runner::CheckpointFile* resume) {
+              const std::string& origin, const runner::CheckpointFile* resume) {
   runner::ExperimentOptions eo;
   eo.threads = resolve_threads(options.threads);
   eo.progress = progress_line(options.quiet);
@@ -82,7 +83,9 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
   if (grid.pictures && grid.tables != config::TableOutput::None)
     runner::check_picture_renderer();  // fail now, not after the whole training run
   const auto results = runner::run_grid_experiment(grid, eo);
-  runner::gridworld_outputs(grid, results).write_to(out_dir);
+  runner::OutputSet files = runner::gridworld_outputs(grid, results);
+  files.add(runner::kOriginFile, origin + "\n");
+  runner::replace_folder(out_dir, files);
   for (const auto& r : results)
     std::printf("%-18s steady path %.1f  collisions %.3f  reached %.2f  convergence epoch %s  (%.1f s)\n",
                 std::string(learner::algorithm_name(r.algorithm)).c_str(), r.steady_path_length,
@@ -93,7 +96,8 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
 }
 
 void run_following(const config::FollowingScenario& s, const RunOptions& options,
-                   const std::filesystem::path& out_dir, const runner::CheckpointFile* resume) {
+                   const std::filesystem::path& out_dir, const std::string& origin,
+                   const runner::CheckpointFile* resume) {
   runner::FollowingOptions fo;
   fo.threads = resolve_threads(options.threads);
   fo.progress = subject_progress(options.quiet);
@@ -106,7 +110,9 @@ void run_following(const config::FollowingScenario& s, const RunOptions& options
     fo.resume = &state;
   }
   const runner::FollowingResult r = runner::run_following(s, fo);
-  runner::following_outputs(s, r).write_to(out_dir);
+  runner::OutputSet files = runner::following_outputs(s, r);
+  files.add(runner::kOriginFile, origin + "\n");
+  runner::replace_folder(out_dir, files);
   if (r.training)
     std::printf("trained %.0f s on driver 0: %llu decisions, %llu collisions, policy applies force in %zu of 81 "
                 "states\n",
@@ -153,6 +159,22 @@ std::string checkpoint_contents(const config::ScenarioSpec& spec, const std::fil
   return runner::describe_following_checkpoint(c, s);
 }
 
+// A run that cannot continue: its checkpoint goes, and so does the folder if this run
+// made it (outputs are only written at the end, so it holds nothing else).
+void abandon_run(const std::filesystem::path& out_dir, bool out_existed) {
+  runner::remove_checkpoint(out_dir);
+  std::error_code ec;
+  if (!out_existed) std::filesystem::remove(out_dir, ec);  // only when empty
+}
+
+// The files a run reads that a folder replaced whole must not hold.
+std::vector<std::filesystem::path> run_inputs(const std::string& file, const config::ScenarioSpec& spec) {
+  std::vector<std::filesystem::path> inputs{file};
+  if (const auto* f = std::get_if<config::FollowingScenario>(&spec))
+    if (!f->phases.policy_file.empty()) inputs.emplace_back(f->phases.policy_file);
+  return inputs;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -160,6 +182,7 @@ int run_command(const RunOptions& options) {
   const bool resuming = !options.resume_dir.empty();
   fs::path out_dir;
   std::string file = options.file;
+  std::string origin;  // the scenario file the outputs record (runner/run_folder.h)
   config::LoadedScenario loaded;
   std::optional<runner::CheckpointFile> resume;
   try {
@@ -179,13 +202,19 @@ int run_command(const RunOptions& options) {
     }
     loaded = config::load_scenario(file, parse_overrides(options.overrides, options.seed));
     if (!resuming)
-      out_dir = options.out_dir.empty() ? fs::path("out") / fs::path(file).stem() : fs::path(options.out_dir);
+      out_dir = options.out_dir.empty() ? runner::default_out_dir(file) : fs::path(options.out_dir);
+    const std::string flag = resuming && options.out_dir.empty() ? "--resume" : "--out";
     if (resuming) {
       resume = runner::read_checkpoint_for(out_dir, mode_name(loaded.spec), runner::scenario_hash(loaded.spec));
       runner::remove_stale_temporaries(out_dir);  // of a killed run: what they held is in no checkpoint
+      const std::optional<std::string> recorded = runner::recorded_origin(out_dir);
+      origin = recorded && !recorded->empty() ? *recorded : runner::run_origin(options.file.empty() ? file : options.file);
+    } else {
+      origin = runner::run_origin(file);
     }
     // Before any work: a folder that cannot take the outputs would be found only at the end.
-    runner::check_output_folder(out_dir, resuming && options.out_dir.empty() ? "--resume" : "--out");
+    runner::check_output_folder(out_dir, flag);
+    if (!resuming) runner::check_run_folder(out_dir, origin, run_inputs(file, loaded.spec), options.force, flag);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -196,12 +225,15 @@ int run_command(const RunOptions& options) {
                  runner::checkpoint_dir(out_dir).string().c_str(), out_dir.string().c_str());
   const bool out_existed = fs::exists(out_dir);
   try {
+    if (!resuming) {
+      runner::remove_checkpoint(out_dir);  // another run's: this one replaces it
+      runner::write_checkpoint_origin(out_dir, origin);  // what --resume of this run records
+    }
     const runner::CheckpointFile* from = resume ? &*resume : nullptr;
     if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
-      run_grid(*grid, options, out_dir, from);
+      run_grid(*grid, options, out_dir, origin, from);
     else
-      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir, from);
-    runner::remove_checkpoint(out_dir);  // the outputs are whole: nothing left to continue
+      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir, origin, from);
     std::printf("wrote %s\n", out_dir.string().c_str());
   } catch (const StopRequested& stop) {
     std::string saved;
@@ -215,19 +247,18 @@ int run_command(const RunOptions& options) {
                  out_dir.string().c_str());
     return stop_exit_code(stop.signal);
   } catch (const InputError& e) {
+    abandon_run(out_dir, out_existed);
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
+    if (!fs::exists(runner::checkpoint_state_path(out_dir))) abandon_run(out_dir, out_existed);  // nothing to resume
     return out_of_memory("satsim run: " + file);
   } catch (const NumericalError& e) {
-    // A resumed run would meet the same NaN: its checkpoint goes, and so does the folder
-    // if this run made it (outputs are only written at the end, so it holds nothing else).
-    runner::remove_checkpoint(out_dir);
-    std::error_code ec;
-    if (!out_existed) fs::remove(out_dir, ec);  // only when empty
+    abandon_run(out_dir, out_existed);
     std::fprintf(stderr, "satsim run: %s: %s\n", one_line(file).c_str(), one_line(e.what()).c_str());
     return kExitFailure;
   } catch (const std::exception& e) {
+    if (!fs::exists(runner::checkpoint_state_path(out_dir))) abandon_run(out_dir, out_existed);  // nothing to resume
     std::fprintf(stderr, "satsim run: %s: %s\n", one_line(file).c_str(), one_line(e.what()).c_str());
     return kExitFailure;
   }

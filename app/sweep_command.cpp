@@ -117,11 +117,18 @@ int sweep_command(const SweepOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
+  const std::filesystem::path out =
+      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
+                        : std::filesystem::path(o.out_dir);
+  try {
+    // Before any work, as `run` does: a folder that cannot take the runs would be found late.
+    if (o.emit.empty() || !o.out_dir.empty()) runner::check_output_folder(out, "--out");
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  }
   try {
     if (!o.emit.empty()) return emit(o, spec, plan);
-    const std::filesystem::path out =
-        o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
-                          : std::filesystem::path(o.out_dir);
     runner::SweepRunOptions ro;
     ro.threads = resolve_threads(o.threads);
     ro.shard = shard;

@@ -17,3 +17,5 @@ target_sources(satsim_runner PRIVATE check.cpp)
 # Sweeps: sweep files, expansion and plan, resumable execution, merge and report, cluster scripts.
 target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_merge.cpp sweep_emit.cpp
   sweep_results.cpp sweep_paper.cpp)
+# The output folder of a run: default place, whose run it holds, replaced whole (runner/run_folder.h).
+target_sources(satsim_runner PRIVATE run_folder.cpp)

@@ -54,10 +54,10 @@ SegmentMetrics get_metrics(ByteReader& r) {
   return m;
 }
 
-// A log the checkpoint names, read back from the output folder and checked against its hash.
+// A log the checkpoint names, read back from the checkpoint folder and checked against its hash.
 std::string read_log(const std::filesystem::path& out_dir, const std::string& name, std::uint64_t hash,
                      const ByteReader& r) {
-  const std::filesystem::path path = out_dir / name;
+  const std::filesystem::path path = checkpoint_dir(out_dir) / name;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) r.fail("names " + path.string() + ", which is missing");
   std::string text = read_file(path, kMaxStateBytes);
@@ -223,18 +223,20 @@ void FollowingCheckpointer::maybe_save_locked() {
 
 void FollowingCheckpointer::save_locked() {
   if (out_dir_.empty()) return;
-  // Finished logs first, so the checkpoint never names a log that is not there.
+  // Finished logs first, so the checkpoint never names a log that is not there. They go in
+  // the checkpoint folder: the output folder holds only whole runs (runner/run_folder.h).
+  const std::filesystem::path logs_dir = checkpoint_dir(out_dir_);
   if (state_.training && !train_log_written_) {
-    std::filesystem::create_directories(out_dir_ / "logs");
-    write_file_atomic(out_dir_ / "logs/train.csv", state_.training->log_csv);
+    std::filesystem::create_directories(logs_dir / "logs");
+    write_file_atomic(logs_dir / "logs/train.csv", state_.training->log_csv);
     train_log_written_ = true;
   }
   for (std::size_t i = 0; i < state_.subjects.size(); ++i) {
     const auto& sr = state_.subjects[i];
     if (!sr || logs_written_[i] || !s_.output.segment_logs) continue;
-    std::filesystem::create_directories(out_dir_ / "logs");
-    write_file_atomic(out_dir_ / subject_log_name(sr->profile.index, true), sr->haptic_log);
-    write_file_atomic(out_dir_ / subject_log_name(sr->profile.index, false), sr->passive_log);
+    std::filesystem::create_directories(logs_dir / "logs");
+    write_file_atomic(logs_dir / subject_log_name(sr->profile.index, true), sr->haptic_log);
+    write_file_atomic(logs_dir / subject_log_name(sr->profile.index, false), sr->passive_log);
     logs_written_[i] = 1;
   }
   write_checkpoint(out_dir_, {"car_following", hash_, "", encode_following_checkpoint(state_)},

@@ -9,9 +9,10 @@
 // independent (their own seeds), so any set of finished subjects is a valid place to
 // continue, whatever the thread count.
 //
-// The logs of what is finished (logs/train.csv, logs/subject_NN_*.csv) are final outputs:
-// they are written into the output folder with the checkpoint, and the checkpoint keeps
-// their FNV-1a hashes; a resumed run reads them back and refuses them if they changed.
+// The logs of what is finished (logs/train.csv, logs/subject_NN_*.csv) are written beside
+// the checkpoint (DIR/checkpoint/logs/: the output folder itself holds only whole runs,
+// runner/run_folder.h), and the checkpoint keeps their FNV-1a hashes; a resumed run reads
+// them back and refuses them if they changed.
 
 #include <chrono>
 #include <cstdint>
@@ -33,10 +34,10 @@ struct FollowingCheckpoint {
   double test_wall_seconds = 0;
 };
 
-// Payload of a checkpoint. Logs are not in it, only their hashes: they are files of the
-// output folder (see above).
+// Payload of a checkpoint. Logs are not in it, only their hashes: they are files beside
+// it (see above).
 std::string encode_following_checkpoint(const FollowingCheckpoint& c);
-// Reads a payload and the logs it names from `out_dir`; the population is drawn again
+// Reads a payload and the logs it names from `out_dir`/checkpoint; the population is drawn again
 // from the scenario. Throws InputError naming `file` (or the changed log).
 FollowingCheckpoint decode_following_checkpoint(const std::string& payload, const std::string& file,
                                                 const config::FollowingScenario& s,

@@ -7,6 +7,7 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "runner/gridworld_outputs.h"
+#include "runner/run_folder.h"
 #include "runner/sweep_pool.h"
 #include "runner/sweep_results.h"
 
@@ -96,9 +97,8 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
-        const auto run_dir = p.part->dir / "runs" / p.part->plan->runs[p.index].id;
-        files.write_to(run_dir);
-        write_file_atomic(run_dir / "done", p.marker);  // last: the run is complete
+        files.add("done", p.marker);  // a folder with `done` holds the whole run
+        replace_folder(p.part->dir / "runs" / p.part->plan->runs[p.index].id, files);  // whole, never mixed
         for (const auto& r : results) steps.fetch_add(r.env_steps);
       },
       options.progress, start);

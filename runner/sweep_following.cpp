@@ -19,6 +19,7 @@
 #include "runner/gridworld_outputs.h"
 #include "runner/report_text.h"
 #include "runner/statistics.h"
+#include "runner/run_folder.h"
 #include "runner/sweep_pool.h"
 #include "runner/sweep_results.h"
 #include "runner/wilcoxon.h"
@@ -154,9 +155,8 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
         const FollowingResult r = run_following(scenarios[i], fo);
         OutputSet files = following_outputs(scenarios[i], r);
         files.add(kMetricsFile, sweep_following_csv(files.files().at("summary.json")));
-        const auto run_dir = dir / "runs" / plan.runs[i].id;
-        files.write_to(run_dir);
-        write_file_atomic(run_dir / "done", markers[i]);  // last: the run is complete
+        files.add("done", markers[i]);  // a folder with `done` holds the whole run
+        replace_folder(dir / "runs" / plan.runs[i].id, files);  // whole, never mixed with a killed attempt
         std::uint64_t n = r.training ? r.training->metrics.steps : 0;
         for (const auto& sr : r.subjects) n += sr.haptic.steps + sr.passive.steps;
         steps.fetch_add(n);

@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 tools/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSATSIM_BUILD_BENCH=OFF >/dev/null
 cmake --build build -j"$(nproc)" --target satsim
-build/app/satsim run scenarios/following/default.toml --out out/default
+build/app/satsim run scenarios/following/default.toml  # into out/following/default/

@@ -185,6 +185,27 @@ std::vector<CommandCase> command_cases() {
       {"render logs/ok.csv --out {T}/out --width 16 --height 8192",
        "<command line>: --height: a snapshot of 16 x 8192 px is out of proportion: the height must be within width "
        "/ 20 .. 3 x width"},
+      // A run replaces its folder whole (runner/run_folder.h): never an input, a system folder,
+      // a folder of other files or, without --force, another scenario file's run.
+      {"run {T}/x/scenario.toml --out {T}/x --quiet",
+       "<command line>: --out: {T}/x holds the input {T}/x/scenario.toml, which the run would replace; give "
+       "another folder"},
+      {"run {T}/x/scenario.toml --out {T}/x --force --quiet",
+       "<command line>: --out: {T}/x holds the input {T}/x/scenario.toml, which the run would replace; give "
+       "another folder"},
+      {"run valid.toml --out {T}/notes --quiet",
+       "<command line>: --out: {T}/notes is not empty and holds no satsim run; give a new or empty folder"},
+      {"run valid.toml --out {T}/other --quiet",
+       "<command line>: --out: {T}/other holds a run of /elsewhere/other.toml; give another folder, or --force to "
+       "replace it"},
+      {"run valid.toml --out / --quiet",
+       "<command line>: --out: refusing /: a run replaces its output folder whole, and this one is a system or "
+       "home folder; give a folder of its own"},
+      // sweep and bench paper check --out before any work, as run does.
+      {"sweep ../../scenarios/sweeps/tiny.toml --out {T}/file --quiet",
+       "<command line>: --out: {T}/file is a file, not a folder"},
+      {"bench paper --learners 1 --epochs 100 --out {T}/file/sub --quiet",
+       "<command line>: --out: cannot create {T}/file/sub: {T}/file is a file, not a folder"},
   };
 }
 
@@ -218,6 +239,15 @@ TEST_P(Commands, RefusedWithExitTwoAndOneExactLineAndNothingWritten) {
   { std::ofstream(in / "big.toml") << "mode = \"gridworld\"\n"; }
   std::filesystem::resize_file(in / "big.toml", 65u << 20);  // sparse: no disk space
   ASSERT_EQ(::mkfifo((in / "fifo").c_str(), 0600), 0);
+  std::filesystem::create_directories(in / "x/maps");  // a run's folder, its scenario.toml run again
+  std::filesystem::copy_file(kDir / "valid.toml", in / "x/scenario.toml");
+  std::filesystem::copy_file(kDir / "maps/ok.txt", in / "x/maps/ok.txt");
+  { std::ofstream(in / "x/.satsim-run") << (in / "x/scenario.toml").string() << "\n"; }
+  std::filesystem::create_directories(in / "notes");
+  { std::ofstream(in / "notes/notes.txt") << "not a run\n"; }
+  std::filesystem::create_directories(in / "other");
+  { std::ofstream(in / "other/.satsim-run") << "/elsewhere/other.toml\n"; }
+  { std::ofstream(in / "other/summary.json") << "{}\n"; }
   const auto before = listing(in);
   const std::string command = "cd " + quoted(kDir.string()) + " && timeout 60 " + quoted(SATSIM_EXE) + " " +
                               substituted(GetParam().command, in.string()) + " >/dev/null 2>" +

@@ -117,13 +117,13 @@ TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTh
             "training saved, 3 of 3 subjects finished (their logs written)");
 
   // A log changed after the checkpoint is refused, not continued from.
-  write_file_atomic(dir / "logs/subject_02_haptic.csv", "time_s\n");
+  write_file_atomic(dir / "checkpoint/logs/subject_02_haptic.csv", "time_s\n");
   try {
     read_back(dir, *scenario_);
     ADD_FAILURE() << "a changed log was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "state.ckpt: checkpoint: names " + (dir / "logs/subject_02_haptic.csv").string() +
+              "state.ckpt: checkpoint: names " + (dir / "checkpoint/logs/subject_02_haptic.csv").string() +
                   ", which changed since the checkpoint (rerun without --resume to start again)");
   }
 }

@@ -154,7 +154,7 @@ Mode car_following() {
            "--set", "phases.test.subjects=6", "--set", "simulation.test_duration_s=200", "--set",
            "output.checkpoint_every_s=0.001"},
           [](const fs::path& out) {
-            return fs::exists(out / "checkpoint/state.ckpt") && fs::exists(out / "logs/subject_01_passive.csv");
+            return fs::exists(out / "checkpoint/state.ckpt") && fs::exists(out / "checkpoint/logs/subject_01_passive.csv");
           }};
 }
 
