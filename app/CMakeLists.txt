@@ -4,3 +4,8 @@ target_link_libraries(satsim PRIVATE satsim_runner satsim_render CLI11::CLI11 nl
 target_compile_definitions(satsim PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # satsim sweep / merge: grids of runs, shards, cluster scripts (docs/SWEEPS.md).
 target_sources(satsim PRIVATE sweep_command.cpp bench_paper_report.cpp)
+# Progress lines on stderr (app/progress_line.h): a library of its own so tests can drive it with a fake clock.
+add_library(satsim_progress STATIC progress_line.cpp)
+target_include_directories(satsim_progress PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(satsim_progress PRIVATE satsim_warnings)
+target_link_libraries(satsim PRIVATE satsim_progress)

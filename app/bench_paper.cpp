@@ -119,7 +119,7 @@ bool run(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   runner::SweepRunOptions ro;
   ro.threads = resolve_threads(o.threads);
   ro.shard = shard;
-  ro.progress = sweep_progress_line(o.quiet);
+  ro.progress = sweep_progress_line(progress_mode(o.progress, o.quiet));
   const auto s = runner::run_sweeps(parts, ro);
   std::printf("bench paper: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",
               p.runs, s.in_shard, shard.index, shard.count, s.skipped, s.ran, s.wall_s, ro.threads);

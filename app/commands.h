@@ -21,6 +21,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;    // overrides the scenario's seed
   std::vector<std::string> overrides;   // "key.path=value"
   bool quiet = false;
+  std::string progress = "auto";        // auto, always or never (app/progress_line.h)
   std::string resume_dir;               // continue the interrupted run in this folder (its checkpoint/)
 };
 // Runs a scenario; on SIGINT / SIGTERM saves a checkpoint, says how to continue, and
@@ -66,6 +67,7 @@ struct BenchPaperOptions {
   int jobs = 0;                  // --emit parallel
   std::vector<std::string> from; // report from these finished folders (one, or one per shard) without running
   bool quiet = false;            // no progress line, no report on stdout
+  std::string progress = "auto"; // auto, always or never (app/progress_line.h)
 };
 // The paper's Section 4 as sweeps (docs/SWEEPS.md, "The paper as sweeps").
 int bench_paper_command(const BenchPaperOptions& options);
@@ -82,6 +84,7 @@ struct SweepOptions {
   int cpus = 2;                  // --emit slurm: CPUs per array task
   int jobs = 0;                  // --emit parallel: shards at once (0 = one per core)
   bool quiet = false;
+  std::string progress = "auto"; // auto, always or never (app/progress_line.h)
 };
 int sweep_command(const SweepOptions& options);
 

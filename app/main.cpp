@@ -40,6 +40,10 @@ std::optional<std::uint64_t> parse_seed(const std::string& text) {
   return v;
 }
 
+// One help text for the three subcommands that take --progress (app/progress_line.h).
+constexpr const char* kProgressHelp =
+    "Progress on stderr: auto (a terminal only), always (a log: a line at most every 10 s), never";
+
 // CLI11 reads integers in C's bases ("0x2" is 2, "0o7" 7) and takes "-0"; a count on
 // our command line is plain decimal digits. Added after the Range check, so that "-1"
 // still says what the range is.
@@ -90,7 +94,8 @@ int main(int argc, char** argv) {
   CLI::Option* run_seed_option =
       run_cmd->add_option("--seed", run_seed, "Root seed, overriding the scenario's `seed`");
   run_cmd->add_option("--set", run.overrides, "Override a key: --set learner.gamma=0.99 (repeatable)");
-  run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress line (--progress never)");
+  run_cmd->add_option("--progress", run.progress, kProgressHelp)->check(CLI::IsMember({"auto", "always", "never"}));
   run_cmd->add_option("--resume", run.resume_dir,
                       "Continue the run interrupted into this output folder, from its checkpoint/ (no FILE: the "
                       "scenario saved there)")
@@ -161,6 +166,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024))->check(kDecimal);
   paper_cmd->add_option("--from", paper.from, "Report from finished bench folders (one, or one per shard)");
   paper_cmd->add_flag("--quiet", paper.quiet, "No progress line, no report on stdout");
+  paper_cmd->add_option("--progress", paper.progress, kProgressHelp)->check(CLI::IsMember({"auto", "always", "never"}));
 
   SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a sweep file's grid of runs (resumable, shardable)");
@@ -181,7 +187,8 @@ int main(int argc, char** argv) {
       ->check(kDecimal);
   sweep_cmd->add_option("--jobs", sweep.jobs, "--emit parallel: shards at once (default: one per core)")
       ->check(CLI::Range(1, 1024))->check(kDecimal);
-  sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress line");
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress line (--progress never)");
+  sweep_cmd->add_option("--progress", sweep.progress, kProgressHelp)->check(CLI::IsMember({"auto", "always", "never"}));
 
   MergeOptions merge;
   CLI::App* merge_cmd = app.add_subcommand("merge", "Combine a sweep's shard outputs into results.csv and report.md");

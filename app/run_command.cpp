@@ -1,13 +1,13 @@
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <new>
 #include <thread>
 
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "config/scenario.h"
 #include "core/input_error.h"
 #include "core/numerical_error.h"
@@ -46,32 +46,36 @@ std::vector<config::Override> parse_overrides(const std::vector<std::string>& te
   return out;
 }
 
-// A progress line on stderr, only when stderr is a terminal (logs stay clean).
-std::function<void(std::size_t, std::size_t)> progress_line(bool quiet) {
-  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
-  const auto start = std::chrono::steady_clock::now();
-  return [start](std::size_t done, std::size_t total) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
-    std::fprintf(stderr, "\r  %zu/%zu learners  %5.1f%%  elapsed %.0fs  eta %.0fs   ", done, total,
-                 100.0 * static_cast<double>(done) / static_cast<double>(total), elapsed, eta);
-    if (done == total) std::fprintf(stderr, "\n");
+// Learners of a gridworld run on stderr (app/progress_line.h), the ETA weighted by the
+// measured cost of each algorithm.
+std::function<void(std::size_t, std::size_t)> learner_progress(ProgressMode mode, std::size_t algorithms) {
+  auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
+  if (!line->enabled() || algorithms == 0) return {};
+  auto eta = std::make_shared<std::optional<LearnerEta>>();
+  const auto origin = std::chrono::steady_clock::now();
+  return [line, eta, algorithms, origin](std::size_t done, std::size_t total) {
+    const std::size_t per = total / algorithms;
+    if (!*eta) eta->emplace(algorithms, per);
+    // Algorithms train one after another: done = a * per + (a's finished learners); a
+    // finished algorithm is reported as itself (per of per), not as the next one at 0.
+    const std::size_t a = done == 0 || per == 0 ? 0 : (done - 1) / per;
+    (*eta)->observe(a, done - a * per,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count());
+    line->show(done, total, "learners", (*eta)->eta());
   };
 }
 
-std::function<void(std::size_t, std::size_t)> subject_progress(bool quiet) {
-  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
-  return [](std::size_t done, std::size_t total) {
-    std::fprintf(stderr, "\r  %zu/%zu subjects tested   ", done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-  };
+std::function<void(std::size_t, std::size_t)> subject_progress(ProgressMode mode) {
+  auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
+  if (!line->enabled()) return {};
+  return [line](std::size_t done, std::size_t total) { line->show(done, total, "subjects tested"); };
 }
 
 void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir,
               const std::string& origin, const runner::CheckpointFile* resume) {
   runner::ExperimentOptions eo;
   eo.threads = resolve_threads(options.threads);
-  eo.progress = progress_line(options.quiet);
+  eo.progress = learner_progress(progress_mode(options.progress, options.quiet), grid.algorithms.size());
   eo.checkpoint_out = out_dir;
   eo.checkpoint_every_s = grid.checkpoint_every_s;
   runner::GridCheckpoint state;
@@ -100,7 +104,7 @@ void run_following(const config::FollowingScenario& s, const RunOptions& options
                    const runner::CheckpointFile* resume) {
   runner::FollowingOptions fo;
   fo.threads = resolve_threads(options.threads);
-  fo.progress = subject_progress(options.quiet);
+  fo.progress = subject_progress(progress_mode(options.progress, options.quiet));
   fo.checkpoint_out = out_dir;
   fo.checkpoint_every_s = s.output.checkpoint_every_s;
   runner::FollowingCheckpoint state;

@@ -6,9 +6,11 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <new>
 
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -31,17 +33,6 @@ std::string job_name(const std::string& name) {
   std::string out = "satsim-";
   for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_') ? c : '_';
   return out;
-}
-
-std::string format_duration(double s) {
-  char buf[32];
-  if (s < 120)
-    std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 7200)
-    std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
-  else
-    std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
-  return buf;
 }
 
 int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::SweepPlan& plan) {
@@ -87,15 +78,15 @@ std::string self_executable() {
   return ec ? std::string("satsim") : p.string();
 }
 
-std::function<void(const runner::SweepProgress&)> sweep_progress_line(bool quiet) {
-  if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
-  return [](const runner::SweepProgress& p) {
-    const double eta =
-        p.done > 0 ? p.elapsed_s * static_cast<double>(p.pending - p.done) / static_cast<double>(p.done) : 0.0;
-    std::fprintf(stderr, "\r  %zu/%zu runs  %5.1f%%  elapsed %s  eta %s   ", p.done, p.pending,
-                 p.pending > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.pending) : 100.0,
-                 format_duration(p.elapsed_s).c_str(), p.done > 0 ? format_duration(eta).c_str() : "?");
-    if (p.done == p.pending) std::fprintf(stderr, "\n");
+std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMode mode) {
+  auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
+  if (!line->enabled()) return {};
+  return [line](const runner::SweepProgress& p) {
+    const std::string runs = std::to_string(p.done) + "/" + std::to_string(p.pending) + " runs";
+    if (p.learners_total > 0)  // within a run too: a gridworld sweep counts learners
+      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners (" + runs + ")");
+    else
+      line->show(p.done, p.pending, "runs");
   };
 }
 
@@ -132,7 +123,7 @@ int sweep_command(const SweepOptions& o) {
     runner::SweepRunOptions ro;
     ro.threads = resolve_threads(o.threads);
     ro.shard = shard;
-    ro.progress = sweep_progress_line(o.quiet);
+    ro.progress = sweep_progress_line(progress_mode(o.progress, o.quiet));
     const auto s = plan.mode == runner::kFollowingMode ? runner::run_following_sweep(plan, following, out, ro)
                                                        : runner::run_sweep(plan, scenarios, out, ro);
     std::printf("sweep %s: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",

@@ -4,12 +4,13 @@
 #include <functional>
 #include <string>
 
+#include "app/progress_line.h"
 #include "runner/sweep_execution.h"
 
 namespace satsim::app {
 
-// A progress line with an ETA on stderr, only when stderr is a terminal (logs stay clean).
-std::function<void(const runner::SweepProgress&)> sweep_progress_line(bool quiet);
+// The progress of a sweep's runs on stderr (app/progress_line.h); empty when off.
+std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMode mode);
 
 // This executable's absolute path, as cluster scripts should call it.
 std::string self_executable();

@@ -55,6 +55,16 @@ bool run_finished(const std::filesystem::path& run_dir, const std::string& marke
   }
 }
 
+namespace {
+
+// Learners of a run in all: its progress unit.
+std::size_t learners_of(const config::GridScenario& s) {
+  return s.algorithms.size() * static_cast<std::size_t>(s.random_world ? s.worlds : 1) *
+         static_cast<std::size_t>(s.experiment.learners);
+}
+
+}  // namespace
+
 SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScenario>& scenarios,
                        const std::filesystem::path& dir, const SweepRunOptions& options) {
   return run_sweeps({{&plan, &scenarios, dir}}, options);
@@ -86,6 +96,17 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   }
 
   std::atomic<std::uint64_t> steps{0};
+  std::atomic<std::size_t> learners_done{0};
+  std::size_t learners_total = 0;
+  for (const Pending& p : pending) learners_total += learners_of((*p.part->scenarios)[p.index]);
+  std::function<void(const SweepProgress&)> progress;
+  if (options.progress)
+    progress = [&](const SweepProgress& runs) {
+      SweepProgress p = runs;
+      p.learners_done = learners_done.load();
+      p.learners_total = learners_total;
+      options.progress(p);
+    };
   run_sweep_jobs(
       pending.size(), options.threads,
       [&](std::size_t k, int threads) {
@@ -93,7 +114,13 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         const auto& scenario = (*p.part->scenarios)[p.index];
         ExperimentOptions eo;
         eo.threads = threads;
+        std::size_t counted = 0;  // this run's learners in learners_done
+        eo.progress = [&](std::size_t done, std::size_t) {
+          learners_done.fetch_add(done - counted);
+          counted = done;
+        };
         const auto results = run_grid_experiment(scenario, eo);
+        learners_done.fetch_add(learners_of(scenario) - counted);
         auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
@@ -101,7 +128,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         replace_folder(p.part->dir / "runs" / p.part->plan->runs[p.index].id, files);  // whole, never mixed
         for (const auto& r : results) steps.fetch_add(r.env_steps);
       },
-      options.progress, start);
+      progress, start);
   summary.ran = pending.size();
   summary.env_steps = steps.load();
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

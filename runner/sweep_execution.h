@@ -28,6 +28,9 @@ struct SweepProgress {
   std::size_t done = 0;      // runs finished in this call
   std::size_t pending = 0;   // runs this call has to run
   double elapsed_s = 0;
+  // Gridworld sweeps: learners finished and in all of this call's runs, so that progress
+  // moves within a run too (0 and 0 for car-following sweeps).
+  std::size_t learners_done = 0, learners_total = 0;
 };
 
 struct SweepRunOptions {

@@ -17,6 +17,7 @@ add_subdirectory(config)
 add_subdirectory(runner)
 add_subdirectory(regression)
 add_subdirectory(catalogue)
+add_subdirectory(app)
 
 # The Section 5 study tool (tools/section5_study.py): its statistics by hand (doctest) and a
 # tiny study end to end (the never-push control must give 0 %, always-large must fail workload).

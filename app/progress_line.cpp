@@ -1,0 +1,107 @@
+#include "app/progress_line.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace satsim::app {
+
+ProgressMode progress_mode(const std::string& text, bool quiet) {
+  if (quiet || text == "never") return ProgressMode::Never;
+  return text == "always" ? ProgressMode::Always : ProgressMode::Auto;
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
+  return buf;
+}
+
+LearnerEta::LearnerEta(std::size_t algorithms, std::size_t learners_per_algorithm)
+    : learners_(learners_per_algorithm), algorithms_(algorithms) {}
+
+void LearnerEta::observe(std::size_t algorithm, std::size_t done, double now) {
+  if (algorithm >= algorithms_.size()) return;
+  Measured& m = algorithms_[algorithm];
+  if (!m.seen) {
+    // It started when the one before was last seen (or now): its first learners' time counts.
+    const bool follows = algorithm > 0 && algorithms_[algorithm - 1].seen;
+    m = {true, follows ? 0 : done, done, follows ? algorithms_[algorithm - 1].time : now, now};
+  }
+  m.done = done;
+  m.time = now;
+  current_ = algorithm;
+}
+
+std::optional<double> LearnerEta::cost(std::size_t a) const {
+  const Measured& m = algorithms_[a];
+  if (!m.seen || m.done <= m.first_done) return std::nullopt;
+  return (m.time - m.first_time) / static_cast<double>(m.done - m.first_done);
+}
+
+std::optional<double> LearnerEta::eta() const {
+  double sum = 0;
+  int known = 0;
+  for (std::size_t a = 0; a < algorithms_.size(); ++a)
+    if (const auto c = cost(a)) {
+      sum += *c;
+      ++known;
+    }
+  if (known == 0) return std::nullopt;
+  const double mean = sum / known;
+  double left = 0;
+  for (std::size_t a = current_; a < algorithms_.size(); ++a) {
+    const std::size_t done = a == current_ ? algorithms_[a].done : 0;
+    left += static_cast<double>(learners_ - std::min(done, learners_)) * cost(a).value_or(mean);
+  }
+  return left;
+}
+
+ProgressLine::ProgressLine(ProgressMode mode, bool terminal, Clock clock, std::function<void(const std::string&)> sink)
+    : enabled_(mode == ProgressMode::Always || (mode == ProgressMode::Auto && terminal)),
+      terminal_(terminal),
+      clock_(std::move(clock)),
+      sink_(std::move(sink)) {}
+
+ProgressLine ProgressLine::on_stderr(ProgressMode mode) {
+  const auto origin = std::chrono::steady_clock::now();
+  return ProgressLine(
+      mode, ::isatty(STDERR_FILENO) != 0,
+      [origin] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count(); },
+      [](const std::string& text) {
+        std::fputs(text.c_str(), stderr);
+        std::fflush(stderr);
+      });
+}
+
+void ProgressLine::show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s) {
+  if (!enabled_ || finished_) return;
+  const double now = clock_();
+  if (!started_) {
+    started_ = true;
+    start_ = last_line_ = now;
+    first_done_ = done;
+  }
+  const bool last = done >= total;
+  if (!terminal_ && !last && now - last_line_ < kLogIntervalS) return;
+  last_line_ = now;
+  finished_ = last;
+  const double elapsed = now - start_;
+  const std::size_t gained = done - std::min(done, first_done_);
+  const double rate = elapsed > 0 ? static_cast<double>(gained) / elapsed : 0;  // per second
+  if (!eta_s && gained > 0) eta_s = static_cast<double>(total - done) / rate;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s  %zu/%zu %s  %5.1f%%  %.3g %s/min  elapsed %s  eta %s", terminal_ ? "\r" : "",
+                done, total, unit.c_str(), total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
+                rate * 60, unit.c_str(), format_duration(elapsed).c_str(),
+                last ? "0s" : eta_s ? format_duration(*eta_s).c_str() : "?");
+  sink_(std::string(buf) + (terminal_ && !last ? "   " : "\n"));
+}
+
+}  // namespace satsim::app

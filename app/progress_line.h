@@ -1,0 +1,74 @@
+#pragma once
+// Progress on stderr (README.md, "Usage"): never in an output file, so outputs are the
+// same bytes whatever the mode.
+//   auto    a line rewritten in place when stderr is a terminal, nothing otherwise
+//   always  also on a log (Slurm, CI): a line at most every kLogIntervalS, and the last one
+//   never   nothing (--quiet)
+// Each line has done/total, the rate and an ETA; the 100 % line is printed once.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace satsim::app {
+
+enum class ProgressMode { Auto, Always, Never };
+// "auto", "always" or "never" (checked by the command line); quiet means never.
+ProgressMode progress_mode(const std::string& text, bool quiet);
+
+// At most one line per 10 s on a log: a Slurm log of a day-long run stays readable.
+inline constexpr double kLogIntervalS = 10.0;
+
+using Clock = std::function<double()>;  // monotonic seconds
+
+// The ETA of a run's learners, weighted by what each algorithm has cost so far:
+// algorithms train one after another, and softmax's learners may take five times what
+// greedy's do. An algorithm's cost is the wall time per learner finished while it ran;
+// one not measured yet is taken to cost the mean of those measured.
+class LearnerEta {
+ public:
+  explicit LearnerEta(std::size_t algorithms, std::size_t learners_per_algorithm);
+  // Algorithm `algorithm` is running and has `done` learners finished, at time `now`.
+  void observe(std::size_t algorithm, std::size_t done, double now);
+  // Seconds left; nullopt until some learner has finished under observation.
+  std::optional<double> eta() const;
+
+ private:
+  struct Measured {
+    bool seen = false;
+    std::size_t first_done = 0, done = 0;  // first_done: finished before it was first seen (a resumed run)
+    double first_time = 0, time = 0;
+  };
+  std::optional<double> cost(std::size_t algorithm) const;
+  std::size_t learners_;
+  std::size_t current_ = 0;
+  std::vector<Measured> algorithms_;
+};
+
+class ProgressLine {
+ public:
+  // `sink` receives the text to write (stderr in the tool, a string in tests).
+  ProgressLine(ProgressMode mode, bool terminal, Clock clock, std::function<void(const std::string&)> sink);
+  // A ProgressLine on stderr with the steady clock; `terminal`: whether stderr is one.
+  static ProgressLine on_stderr(ProgressMode mode);
+
+  bool enabled() const { return enabled_; }
+  // Shows `done` of `total` `unit`s ("learners"); without `eta_s`, the ETA is from the
+  // mean rate since the first call.
+  void show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s = std::nullopt);
+
+ private:
+  bool enabled_, terminal_;
+  Clock clock_;
+  std::function<void(const std::string&)> sink_;
+  bool started_ = false, finished_ = false;
+  double start_ = 0, last_line_ = 0;
+  std::size_t first_done_ = 0;
+};
+
+// "12s", "3.5min", "1.2h".
+std::string format_duration(double seconds);
+
+}  // namespace satsim::app

@@ -1,0 +1,86 @@
+#include "app/progress_line.h"
+
+#include <gtest/gtest.h>
+
+namespace satsim::app {
+namespace {
+
+// A ProgressLine on a fake clock, writing into `text`.
+struct Harness {
+  double now = 0;
+  std::string text;
+  ProgressLine line;
+  Harness(ProgressMode mode, bool terminal)
+      : line(mode, terminal, [this] { return now; }, [this](const std::string& t) { text += t; }) {}
+};
+
+TEST(ProgressLine, OnALogAtMostOneLinePerIntervalAndTheLastOnce) {
+  Harness h(ProgressMode::Always, false);
+  for (int t = 0; t <= 25; ++t) {
+    h.now = t;
+    h.line.show(static_cast<std::size_t>(t), 30, "learners");
+  }
+  // t = 0 starts the clock; lines at 10 s and 20 s only, 1 learner per second.
+  EXPECT_EQ(h.text,
+            "  10/30 learners   33.3%  60 learners/min  elapsed 10s  eta 20s\n"
+            "  20/30 learners   66.7%  60 learners/min  elapsed 20s  eta 10s\n");
+  h.now = 27;
+  h.line.show(30, 30, "learners");
+  h.now = 28;
+  h.line.show(30, 30, "learners");  // a sweep reports its end twice: one 100 % line
+  EXPECT_EQ(h.text.substr(h.text.rfind("  30/30")), "  30/30 learners  100.0%  66.7 learners/min  elapsed 27s  eta 0s\n");
+}
+
+TEST(ProgressLine, AutoIsSilentOffATerminalAndNeverIsSilent) {
+  Harness log(ProgressMode::Auto, false), never(ProgressMode::Never, true);
+  for (auto* h : {&log, &never}) {
+    h->now = 20;
+    h->line.show(1, 2, "runs");
+    h->line.show(2, 2, "runs");
+    EXPECT_EQ(h->text, "");
+  }
+  EXPECT_EQ(progress_mode("always", true), ProgressMode::Never) << "--quiet wins";
+  EXPECT_EQ(progress_mode("always", false), ProgressMode::Always);
+}
+
+TEST(ProgressLine, OnATerminalEveryCallRewritesTheLine) {
+  Harness h(ProgressMode::Auto, true);
+  h.line.show(0, 4, "runs");
+  h.now = 2;
+  h.line.show(1, 4, "runs", 9.0);
+  EXPECT_EQ(h.text,
+            "\r  0/4 runs    0.0%  0 runs/min  elapsed 0s  eta ?   "   // nothing measured yet: the only "?"
+            "\r  1/4 runs   25.0%  30 runs/min  elapsed 2s  eta 9s   ");
+}
+
+TEST(LearnerEta, WeightsTheLearnersLeftByEachAlgorithmsMeasuredCost) {
+  // 3 algorithms of 4 learners. The first costs 1 s per learner, the second 5 s.
+  LearnerEta eta(3, 4);
+  eta.observe(0, 0, 0.0);
+  EXPECT_EQ(eta.eta(), std::nullopt);
+  eta.observe(0, 2, 2.0);
+  EXPECT_DOUBLE_EQ(*eta.eta(), 2 * 1.0 + 4 * 1.0 + 4 * 1.0);  // unmeasured algorithms: the mean, 1 s
+  eta.observe(0, 4, 4.0);
+  eta.observe(1, 1, 9.0);  // started when the first ended, at 4 s: 5 s for its first learner
+  EXPECT_DOUBLE_EQ(*eta.eta(), 3 * 5.0 + 4 * 3.0);  // the third: the mean of 1 and 5
+  eta.observe(1, 4, 24.0);
+  eta.observe(2, 0, 24.0);
+  EXPECT_DOUBLE_EQ(*eta.eta(), 4 * 3.0);
+}
+
+TEST(LearnerEta, AResumedRunCountsOnlyLearnersFinishedWhileWatched) {
+  LearnerEta eta(1, 10);
+  eta.observe(0, 6, 100.0);  // 6 learners came from the checkpoint
+  EXPECT_EQ(eta.eta(), std::nullopt);
+  eta.observe(0, 8, 104.0);
+  EXPECT_DOUBLE_EQ(*eta.eta(), 2 * 2.0);
+}
+
+TEST(FormatDuration, SecondsMinutesHours) {
+  EXPECT_EQ(format_duration(42), "42s");
+  EXPECT_EQ(format_duration(210), "3.5min");
+  EXPECT_EQ(format_duration(4.5 * 3600), "4.5h");
+}
+
+}  // namespace
+}  // namespace satsim::app
