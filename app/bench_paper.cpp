@@ -15,6 +15,7 @@
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "runner/merge_hint.h"
 #include "runner/output_set.h"
 #include "runner/sweep_emit.h"
 #include "runner/sweep_execution.h"
@@ -99,7 +100,7 @@ int emit(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   const auto file = std::filesystem::path(e.out_dir) / (slurm ? "bench_paper.slurm" : "bench_paper_parallel.sh");
   std::filesystem::create_directories(e.out_dir);
   write_file_atomic(file,
-                    slurm ? runner::slurm_script(e, p.runs) : "#!/bin/sh\n" + runner::parallel_command(e, p.runs));
+                    slurm ? runner::slurm_script(e, p.runs) : runner::parallel_script(e, p.runs));
   if (!slurm)
     std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
   std::printf("wrote %s (%zu runs in %zu shards)\n%s %s, then when every task is done: %s %s\n", file.string().c_str(),
@@ -179,7 +180,8 @@ int bench_paper_command(const BenchPaperOptions& o) {
     const Prepared p = prepare(scale);
     if (!o.emit.empty()) return emit(o, scale, p, out);
     if (!run(o, scale, p, out, shard)) {
-      std::printf("when every shard is done: satsim bench paper --from %s\n", out.string().c_str());
+      std::printf("when every shard is done: %s\n",
+                  runner::merge_hint("satsim bench paper --from", out, shard).c_str());
       return kExitOk;
     }
     report({out}, out, !o.quiet);

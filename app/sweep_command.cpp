@@ -14,6 +14,7 @@
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "runner/merge_hint.h"
 #include "runner/output_set.h"
 #include "runner/sweep_emit.h"
 #include "runner/sweep_execution.h"
@@ -48,14 +49,14 @@ int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::Swe
   e.cpus = o.cpus;
   e.jobs = o.jobs;
   const bool slurm = o.emit == "slurm";
-  const std::string text = slurm ? runner::slurm_script(e, plan.runs.size()) : runner::parallel_command(e, plan.runs.size());
+  const std::string text = slurm ? runner::slurm_script(e, plan.runs.size()) : runner::parallel_script(e, plan.runs.size());
   if (o.out_dir.empty()) {
     std::printf("%s", text.c_str());
     return kExitOk;
   }
   const auto file = std::filesystem::path(e.out_dir) / (slurm ? "sweep.slurm" : "sweep_parallel.sh");
   std::filesystem::create_directories(e.out_dir);
-  write_file_atomic(file, slurm ? text : "#!/bin/sh\n" + text);
+  write_file_atomic(file, text);
   if (!slurm) std::filesystem::permissions(file, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
   std::printf("wrote %s (%zu runs in %zu shards)\n", file.string().c_str(), plan.runs.size(),
               runner::emit_shards(e, plan.runs.size()));
@@ -138,7 +139,7 @@ int sweep_command(const SweepOptions& o) {
       write_tables({out}, out);
       std::printf("wrote %s/results.csv and report.md\n", out.string().c_str());
     } else {
-      std::printf("when every shard is done: satsim merge %s\n", out.string().c_str());
+      std::printf("when every shard is done: %s\n", runner::merge_hint("satsim merge", out, shard).c_str());
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

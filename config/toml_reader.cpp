@@ -6,6 +6,8 @@
 #include <cctype>
 #include <sstream>
 
+#include "core/did_you_mean.h"
+
 namespace satsim::config {
 namespace {
 
@@ -512,7 +514,9 @@ std::optional<Section> Section::section(std::string_view key) {
 void Section::finish() const {
   for (const auto& [k, v] : *table_) {
     const std::string key(k.str());
-    if (used_.count(key) == 0) fail(key, "unknown key");
+    if (used_.count(key) != 0) continue;
+    const std::vector<std::string> known(used_.begin(), used_.end());  // every key this section asked for
+    fail(key, "unknown key" + did_you_mean(key, known));
   }
 }
 

@@ -19,3 +19,5 @@ target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_executi
   sweep_results.cpp sweep_paper.cpp)
 # The output folder of a run: default place, whose run it holds, replaced whole (runner/run_folder.h).
 target_sources(satsim_runner PRIVATE run_folder.cpp)
+# The merge command a sharded sweep prints (runner/merge_hint.h).
+target_sources(satsim_runner PRIVATE merge_hint.cpp)

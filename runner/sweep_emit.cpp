@@ -64,4 +64,11 @@ std::string parallel_command(const EmitOptions& o, std::size_t runs) {
   return s;
 }
 
+std::string parallel_script(const EmitOptions& o, std::size_t runs) {
+  return "#!/bin/sh\n"
+         "command -v parallel >/dev/null 2>&1 || { echo \"$0: needs GNU parallel (Debian: apt-get install parallel; "
+         "tools/install-deps.sh installs it)\" >&2; exit 127; }\n" +
+         parallel_command(o, runs);
+}
+
 }  // namespace satsim::runner

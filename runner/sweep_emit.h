@@ -35,6 +35,8 @@ std::size_t emit_shards(const EmitOptions& options, std::size_t runs);
 
 std::string slurm_script(const EmitOptions& options, std::size_t runs);
 std::string parallel_command(const EmitOptions& options, std::size_t runs);
+// The same as an executable script: it first says how to get GNU parallel when it is missing.
+std::string parallel_script(const EmitOptions& o, std::size_t runs);
 
 // `text` quoted for a POSIX shell (single quotes unless it is plainly safe).
 std::string shell_quote(const std::string& text);

@@ -7,6 +7,7 @@ packages=(
   libbullet-dev libeigen3-dev libosmesa6-dev libpng-dev libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox
+  parallel                      # GNU parallel: the scripts of satsim sweep / bench paper --emit parallel
   python3                       # tools/section5_study.py and its test
   clang-14 libclang-rt-14-dev   # tools/fuzz.sh: libFuzzer with ASan/UBSan
 )

@@ -1,2 +1,7 @@
 # The satsim tool's own parts: progress lines on a fake clock (app/progress_line.h).
 satsim_add_test(app_test SOURCES progress_line_test.cpp LIBS satsim_progress)
+# The command line end to end: defaults and examples in --help, "did you mean", validate on
+# sweep files, the shard merge hint, completion, and docs/satsim.1 equal to `satsim man`.
+add_test(NAME satsim_help_cli
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/help_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/help_cli)

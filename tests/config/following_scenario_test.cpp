@@ -113,7 +113,7 @@ TEST(FollowingScenario, OverridesAreValidatedLikeTheFile) {
   EXPECT_EQ(load_text(kMode, {{"learner.gamma", "0.5"}}).learner.params.gamma, 0.5);
   EXPECT_EQ(load_text(kMode, {{"phases.test.subjects", "3"}}).phases.subjects, 3);
   EXPECT_EQ(error_of(kMode, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be [0, 1], got 2");
-  EXPECT_EQ(error_of(kMode, {{"learner.gama", "0.5"}}), "<command line>: learner.gama: unknown key");
+  EXPECT_EQ(error_of(kMode, {{"learner.gama", "0.5"}}), "<command line>: learner.gama: unknown key (did you mean 'gamma'?)");
   EXPECT_EQ(error_of(kMode, {{"road.on_collision", "bounce"}}),
             "<command line>: road.on_collision: must be one of end_episode, reset_gap, got 'bounce'");
 }

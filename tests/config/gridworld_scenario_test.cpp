@@ -112,7 +112,7 @@ TEST(GridScenario, InlineMapErrorsHaveOneLocation) {
 
 TEST(GridScenario, OverridesAreValidatedLikeTheFile) {
   EXPECT_EQ(load_text(kMinimal, {{"learner.gamma", "0.995"}}).learner.gamma, 0.995);
-  EXPECT_EQ(error_of(kMinimal, {{"learner.gama", "0.995"}}), "<command line>: learner.gama: unknown key");
+  EXPECT_EQ(error_of(kMinimal, {{"learner.gama", "0.995"}}), "<command line>: learner.gama: unknown key (did you mean 'gamma'?)");
   EXPECT_EQ(error_of(kMinimal, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be [0, 1], got 2");
   EXPECT_EQ(load_text(kMinimal, {{"learner.alpha", "0.1"}}).learner.alpha.kind,
             learner::AlphaSchedule::Kind::Constant);

@@ -33,7 +33,7 @@ TEST(TomlReader, UnknownKeyNamesFileLineColumnAndPath) {
   Section root = root_section(doc);
   Section l = *root.section("learner");
   (void)l.number("gamma", 0);
-  EXPECT_EQ(error_of([&] { l.finish(); }), "s.toml:3:8: learner.gama: unknown key");
+  EXPECT_EQ(error_of([&] { l.finish(); }), "s.toml:3:8: learner.gama: unknown key (did you mean 'gamma'?)");
 }
 
 TEST(TomlReader, WrongTypeAndRange) {

@@ -16,7 +16,7 @@ TOML
 rc=$?
 [ "$rc" -eq 2 ] || fail "bad key: exit $rc, expected 2"
 [ ! -e "$work/out" ] || fail "bad key: $work/out was written"
-expected="$work/bad_key.toml:4:27: pedal.haptic_force_N: unknown key (run r0000-"
+expected="$work/bad_key.toml:4:27: pedal.haptic_force_N: unknown key (did you mean 'haptic_forces_N'?) (run r0000-"
 grep -q "^$expected" "$work/bad_key.err" || fail "bad key: message was $(cat "$work/bad_key.err")"
 [ "$(wc -l <"$work/bad_key.err")" -eq 1 ] || fail "bad key: message is not one line"
 

@@ -21,6 +21,8 @@ satsim_add_test(sweep_test SOURCES sweep_file_test.cpp sweep_plan_test.cpp sweep
 target_sources(sweep_test PRIVATE sweep_paper_test.cpp sweep_results_test.cpp)
 # Output folders: default place, whose run, replaced whole (runner/run_folder.h).
 target_sources(sweep_test PRIVATE run_folder_test.cpp)
+# The merge command a sharded sweep prints (runner/merge_hint.h).
+target_sources(sweep_test PRIVATE merge_hint_test.cpp)
 # The number format of the sweep and bench reports (runner/report_text.h).
 target_sources(sweep_test PRIVATE report_text_test.cpp)
 # The sweep worker pool: every job once, the lowest-numbered job's error on any thread count.

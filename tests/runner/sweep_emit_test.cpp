@@ -55,6 +55,16 @@ TEST(SweepEmit, GnuParallelLineThenMerge) {
             "/scratch/me/s43\n");
 }
 
+TEST(SweepEmit, TheParallelScriptSaysHowToGetGnuParallel) {
+  EmitOptions o = options();
+  o.shards = 3;
+  const std::string script = parallel_script(o, 16);
+  EXPECT_EQ(script.substr(0, script.find('\n', script.find('\n') + 1) + 1),
+            "#!/bin/sh\ncommand -v parallel >/dev/null 2>&1 || { echo \"$0: needs GNU parallel (Debian: apt-get "
+            "install parallel; tools/install-deps.sh installs it)\" >&2; exit 127; }\n");
+  EXPECT_EQ(script.substr(script.find("parallel --halt")), parallel_command(o, 16));
+}
+
 TEST(SweepEmit, ShellQuoting) {
   EXPECT_EQ(shell_quote("/a/b-c_d.toml"), "/a/b-c_d.toml");
   EXPECT_EQ(shell_quote("it's here"), "'it'\\''s here'");

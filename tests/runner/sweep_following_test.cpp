@@ -123,7 +123,7 @@ TEST(FollowingSweepPlan, BadKeysAndValuesAreLocatedInTheSweepFile) {
   const std::string base = "base = \"../following/section5.toml\"\n[axes]\n";
   // The error points at the value of the run that failed (the first run for an unknown key).
   EXPECT_EQ(error_of(base + "\"pedal.haptic_force_N\" = [[0, 10, 25], [0, 5, 10]]\n"),
-            "s.toml:3:27: pedal.haptic_force_N: unknown key (run r0000-cbd8bd4f)");
+            "s.toml:3:27: pedal.haptic_force_N: unknown key (did you mean 'haptic_forces_N'?) (run r0000-cbd8bd4f)");
   EXPECT_EQ(error_of(base + "\"learner.gamma\" = [0.95, 2]\n"),
             "s.toml:3:26: learner.gamma: must be [0, 1], got 2 (run r0001-bf10bd25)");
   EXPECT_EQ(error_of(base + "\"pedal.haptic_forces_N\" = [[0, 10, 25], [0, 5]]\n"),

@@ -93,7 +93,7 @@ TEST(SweepPlan, EveryRunIsValidatedAgainstTheBaseBeforeRunning) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     // Located at the axis value in the sweep file, naming the run.
-    EXPECT_EQ(std::string(e.what()), "s.toml:4:19: learner.gama: unknown key (run " + plan.runs[0].id + ")");
+    EXPECT_EQ(std::string(e.what()), "s.toml:4:19: learner.gama: unknown key (did you mean 'gamma'?) (run " + plan.runs[0].id + ")");
   }
   const SweepSpec spec2 = read_sweep_text(
       "base = \"../paper/section4_3.toml\"\n[axes]\n\"learner.gamma\" = [0.9, 2.0]\n", "s.toml", kDir);
