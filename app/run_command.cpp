@@ -13,6 +13,7 @@
 #include "core/numerical_error.h"
 #include "core/stop_request.h"
 #include "runner/checkpoint_file.h"
+#include "runner/converged_to.h"
 #include "runner/following_checkpoint.h"
 #include "runner/following_experiment.h"
 #include "runner/following_outputs.h"
@@ -94,12 +95,9 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
   files.add(runner::kOriginFile, origin + "\n");
   runner::replace_folder(out_dir, files);
   for (const auto& r : results)
-    std::printf("%-18s steady path %.1f  collisions %.3f  reached %.2f  convergence epoch %s  (%.1f s)\n",
+    std::printf("%-18s steady path %.1f  collisions %.3f  %s  (%.1f s)\n",
                 std::string(learner::algorithm_name(r.algorithm)).c_str(), r.steady_path_length,
-                r.steady_collisions, r.steady_reached_fraction,
-                r.worlds_converged > 0 ? std::to_string(static_cast<long>(r.convergence_epoch_mean)).c_str()
-                                       : "never",
-                r.wall_seconds);
+                r.steady_collisions, runner::convergence_text(r).c_str(), r.wall_seconds);
 }
 
 void run_following(const config::FollowingScenario& s, const RunOptions& options,

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "learner/table_io.h"
+#include "runner/converged_to.h"
 #include "runner/gridworld_pictures.h"
 
 namespace satsim::runner {
@@ -56,6 +57,7 @@ std::string gridworld_summary_json(const config::GridScenario& s, const std::vec
   root["learners"] = s.experiment.learners;
   root["worlds"] = s.random_world ? s.worlds : 1;
   root["epochs"] = s.experiment.epochs;
+  root["goal_reached_threshold"] = kGoalReachedThreshold;  // what converged_to calls "goal"
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& r : results) {
     nlohmann::ordered_json a;
@@ -73,6 +75,9 @@ std::string gridworld_summary_json(const config::GridScenario& s, const std::vec
     // Mean over worlds of each world's convergence epoch; null when no world converged.
     if (r.worlds_converged > 0) a["convergence_epoch"] = r.convergence_epoch_mean;
     else a["convergence_epoch"] = nullptr;
+    // Converged to a steady state that reaches the goal or one that does not (converged_to.h).
+    if (const auto to = converged_to(r)) a["converged_to"] = *to;
+    else a["converged_to"] = nullptr;
     a["worlds_converged"] = r.worlds_converged;
     a["env_steps"] = r.env_steps;
     a["capped_learning_epochs"] = r.capped_epochs;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/input_error.h"
+#include "runner/converged_to.h"
 #include "runner/statistics.h"
 #include "runner/report_text.h"
 #include "runner/sweep_following.h"
@@ -25,6 +26,7 @@ struct Unit {
 struct Arm {
   std::string label;
   std::vector<Unit> units;
+  std::vector<double> reached;  // each run's steady reached fraction
 };
 
 std::string interval(const SampleSummary& s) {
@@ -72,11 +74,13 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   for (const auto& run : plan.runs) {
     const auto& rd = run_dirs[run.index];
     const auto algorithms_file = rd / "sweep_algorithms.csv";
+    std::vector<std::pair<std::string, double>> reached;  // algorithm, steady reached fraction
     for (const auto& row : read_csv_rows(algorithms_file, kSweepAlgorithmsColumns.size())) {
       // Every cell is checked before it is copied: a merged table holds only numbers a run wrote.
       (void)csv_algorithm(row, 0, algorithms_file);
       for (std::size_t i = 1; i < row.size(); ++i)
         (void)csv_cell<double>(row, i, algorithms_file, kSweepAlgorithmsColumns[i]);
+      reached.emplace_back(row[0], csv_cell<double>(row, 3, algorithms_file, kSweepAlgorithmsColumns[3]));
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)
@@ -122,6 +126,8 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
       group_arms[gkey].label = algorithm + arm_extra;
       group_arms[gkey].units.push_back(u);
     }
+    for (const auto& [algorithm, fraction] : reached)
+      if (auto it = configs.find(config_key + "\x1e" + algorithm); it != configs.end()) it->second.reached.push_back(fraction);
   }
 
   std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " runs";
@@ -136,15 +142,18 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   }
   md += ".\n\nStatistics are over units: one world of one run, its learners pooled (the steady state and "
         "convergence epoch of the world's mean learning curve). Columns: mean, sample sd, and the 95 % interval "
-        "of the mean (Student t). Convergence is over the units that converged (`conv n`).\n\n"
+        "of the mean (Student t). Convergence is over the units that converged (`conv n`); `reached` is the "
+        "mean over runs of the steady reached fraction, and a converged arm converged to the `goal` when it is at "
+        "least " + report_number(kGoalReachedThreshold) + ", else to `no goal`: a convergence epoch is no success "
+        "on its own.\n\n"
         "## Per configuration\n\n|";
   std::vector<std::string> shown;
   for (std::size_t a = 0; a < plan.axes.size(); ++a)
     if (static_cast<std::ptrdiff_t>(a) != seed_axis) shown.push_back(plan.axes[a]);
   for (const auto& a : shown) md += " " + a + " |";
   md += " algorithm | n | path length | sd | 95 % interval | collisions | sd | 95 % interval | convergence epoch | "
-        "sd | 95 % interval | conv n |\n|";
-  for (std::size_t i = 0; i < shown.size() + 12; ++i) md += "---|";
+        "sd | 95 % interval | conv n | reached | converged to |\n|";
+  for (std::size_t i = 0; i < shown.size() + 14; ++i) md += "---|";
   md += "\n";
   for (const auto& ck : config_order)
     for (const auto& key : config_arms[ck]) {
@@ -158,6 +167,10 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
                        : " | " + report_number(s.mean) + " | " + report_number(s.sd) + " | " + interval(s);
         if (w == 2) md += " | " + std::to_string(s.n);
       }
+      const SampleSummary r = summarize(arm.reached);
+      const bool converged = summary_of(arm.units, 2).n > 0;
+      md += " | " + (r.n ? report_number(r.mean) : std::string("–")) + " | " +
+            (!converged || r.n == 0 ? std::string("–") : r.mean >= kGoalReachedThreshold ? "goal" : "no goal");
       md += " |\n";
     }
 

@@ -31,6 +31,9 @@ add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
 target_sources(runner_test PRIVATE numerical_guard_test.cpp first_failure_test.cpp)
+# What a gridworld algorithm converged to (runner/converged_to.h): goal or no goal, in summary.json.
+target_sources(runner_test PRIVATE converged_to_test.cpp)
+target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint_file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint_file_test.cpp gridworld_checkpoint_test.cpp
   following_checkpoint_test.cpp LIBS satsim_runner nlohmann_json::nlohmann_json)

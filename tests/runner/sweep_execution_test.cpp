@@ -172,7 +172,7 @@ TEST(SweepMerge, PairedDifferencesByHand) {
       << t.report_md;
   // Per configuration: satisficing path {10, 20, 30}: mean 20, sd 10, ± 24.843; convergence over 2 units.
   EXPECT_NE(t.report_md.find("| [\"satisficing\"] | satisficing | 3 | 20 | 10 | -4.843 … 44.84 | 2 | 1 | -0.4843 … "
-                             "4.484 | 150 | 70.71 | -485.3 … 785.3 | 2 |\n"),
+                             "4.484 | 150 | 70.71 | -485.3 … 785.3 | 2 | 3 | goal |\n"),
             std::string::npos)
       << t.report_md;
   EXPECT_EQ(t.results_csv.substr(t.results_csv.find('\n') + 1),
