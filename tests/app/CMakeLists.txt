@@ -5,3 +5,7 @@ satsim_add_test(app_test SOURCES progress_line_test.cpp LIBS satsim_progress)
 add_test(NAME satsim_help_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/help_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/help_cli)
+# Progress on stderr only: --progress always and never give the same output bytes, one 100 % line.
+add_test(NAME satsim_progress_cli
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/progress_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/progress_cli)
