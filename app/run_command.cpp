@@ -88,7 +88,7 @@ void run_grid(const config::GridScenario& grid, const RunOptions& options, const
                                            runner::grid_checkpoint_shape(grid));
     eo.resume = &state;
   }
-  if (grid.pictures && grid.tables != config::TableOutput::None)
+  if ((grid.pictures && grid.tables != config::TableOutput::None) || grid.figures)
     runner::check_picture_renderer();  // fail now, not after the whole training run
   const auto results = runner::run_grid_experiment(grid, eo);
   runner::OutputSet files = runner::gridworld_outputs(grid, results);

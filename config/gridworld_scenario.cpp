@@ -165,6 +165,7 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
     const std::string t = o->choice("tables", "first", {"none", "first", "all"});
     s.tables = t == "none" ? TableOutput::None : t == "all" ? TableOutput::All : TableOutput::First;
     s.pictures = o->boolean("pictures", s.pictures);
+    s.figures = o->boolean("figures", s.figures);
     s.checkpoint_every_s = o->number("checkpoint_every_s", s.checkpoint_every_s, closed(0.0, 1e9));
     o->finish();
   }
@@ -227,6 +228,7 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                      {"experiment", experiment},
                      {"output", toml::table{{"tables", tables},
                                             {"pictures", s.pictures},
+                                            {"figures", s.figures},
                                             {"checkpoint_every_s", s.checkpoint_every_s}}}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;

@@ -8,7 +8,9 @@ add_library(satsim_render STATIC
   renderer.cpp
   car_scene.cpp
   hud.cpp
+  axis_ticks.cpp
   time_series.cpp
+  line_chart.cpp
   episode.cpp
   gridworld_picture.cpp)
 target_link_libraries(satsim_render

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "render/axis_ticks.h"
+
 namespace satsim::render {
 namespace {
 
@@ -28,22 +30,6 @@ constexpr int kTopMarginPx = 8;
 constexpr int kPanelGapPx = 10;
 constexpr int kAxisLabelPx = 26;
 constexpr int kFontPx = 11;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
-// A 1-2-5 step giving about `target` intervals over `range`.
-double nice_step(double range, int target) {
-  const double raw = range / std::max(1, target);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (raw <= m * mag) return m * mag;
-  }
-  return 10.0 * mag;
-}
 
 struct Panel {
   const char* title;
@@ -83,11 +69,10 @@ void draw_panel(Renderer& r, const Frame& fr, const Panel& p, std::span<const ca
     i = j;
   }
   const double vstep = nice_step(p.hi - p.lo, 3);
-  for (double tick = std::ceil(p.lo / vstep) * vstep; tick <= p.hi + 1e-9; tick += vstep) {
-    const double v = std::abs(tick) < 1e-9 * vstep ? 0.0 : tick;  // no "-0.0" label
+  for (double v : tick_values(p.lo, p.hi, vstep)) {
     const float yy = std::round(fr.py(v));
     r.rect(fr.x, yy, fr.w, 1, kGrid);
-    const std::string label = fmt(vstep < 0.1 ? "%.2f" : (vstep < 1 ? "%.1f" : "%.0f"), v);
+    const std::string label = tick_label(v, vstep);
     r.text(fr.x - 4 - static_cast<float>(r.text_width(label, kFontPx)), yy + 4, label, kFontPx, kLabel);
   }
   if (!std::isnan(p.threshold)) {
@@ -144,10 +129,10 @@ void draw_time_series(Renderer& r, std::span<const car::StepRecord> recs, double
 
   const Frame& last = frames[3];
   const double tstep = nice_step(t1 - t0, std::max(2, static_cast<int>(plot_w / 90)));
-  for (double t = std::ceil(t0 / tstep) * tstep; t <= t1 + 1e-9; t += tstep) {
+  for (double t : tick_values(t0, t1, tstep)) {
     const float xx = std::round(last.px(t));
     r.rect(xx, last.y + last.h + 1, 1, 4, kAxis);
-    const std::string label = fmt(tstep < 1 ? "%.1f" : "%.0f", t);
+    const std::string label = tick_label(t, std::max(0.1, tstep));
     r.text(xx - static_cast<float>(r.text_width(label, kFontPx)) / 2, last.y + last.h + 16, label, kFontPx, kLabel);
   }
   r.text(static_cast<float>(x) + 4, last.y + last.h + 16, "time s", kFontPx, kLabel);

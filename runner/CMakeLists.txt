@@ -8,7 +8,8 @@ target_sources(satsim_runner PRIVATE checkpoint_file.cpp gridworld_checkpoint.cp
 target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_gridworld satsim_car Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)
 # Pictures of runs (render/ on OSMesa): gridworld policy and value maps, car-following episodes.
-target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp episode_pictures.cpp)
+target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp gridworld_figures.cpp
+  gridworld_report.cpp episode_pictures.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_render)
 # Car-following sweeps: their runs, metrics and report, on the sweep worker pool.
 target_sources(satsim_runner PRIVATE sweep_pool.cpp sweep_following.cpp)

@@ -7,7 +7,9 @@
 
 #include "learner/table_io.h"
 #include "runner/converged_to.h"
+#include "runner/gridworld_figures.h"
 #include "runner/gridworld_pictures.h"
+#include "runner/gridworld_report.h"
 
 namespace satsim::runner {
 
@@ -116,8 +118,20 @@ OutputSet gridworld_outputs(const config::GridScenario& s, const std::vector<Alg
       out.add(file, learner::format_tables(h, r.tables[i]));
     }
   }
-  if (s.pictures)
-    for (auto& [name, png] : gridworld_pictures(s, results)) out.add(name, std::move(png));
+  std::vector<std::string> pictures;
+  if (s.figures) {
+    for (auto& [name, png] : gridworld_figures(s, results)) {
+      pictures.push_back(name);
+      out.add(name, std::move(png));
+    }
+  }
+  if (s.pictures) {
+    for (auto& [name, png] : gridworld_pictures(s, results)) {
+      pictures.push_back(name);
+      out.add(name, std::move(png));
+    }
+  }
+  out.add("report.md", gridworld_report_md(s, results, pictures));
   return out;
 }
 

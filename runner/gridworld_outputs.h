@@ -5,6 +5,8 @@
 //   summary.json   one object per algorithm (see gridworld_summary_json)
 //   tables/*.tables  learned tables (learner/table_io.h format)
 //   pictures/*.png   policy arrows with a test trial, and value heat maps (runner/gridworld_pictures.h)
+//   pictures/learning_curves.png  the curves against epoch (runner/gridworld_figures.h)
+//   report.md      what ran, key results with intervals, links to the figures (runner/gridworld_report.h)
 //   scenario.toml  the effective scenario: running it alone repeats the run
 
 #include <string>

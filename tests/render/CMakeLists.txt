@@ -9,6 +9,7 @@ satsim_add_test(render_test
     car_scene_test.cpp
     hud_test.cpp
     time_series_test.cpp
+    line_chart_test.cpp
     episode_test.cpp
     gridworld_picture_test.cpp
     determinism_test.cpp

@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "render/car_scene.h"
 #include "render/gridworld_picture.h"
+#include "render/line_chart.h"
 #include "render/png_io.h"
 #include "render/time_series.h"
 #include "tests/render/test_scenes.h"
@@ -20,7 +21,7 @@ namespace satsim::render {
 namespace {
 
 constexpr const char* kChildOutEnv = "SATSIM_RENDER_CHILD_OUT";
-const char* const kPictures[] = {"chase.png", "side_720p.png", "grid.png", "strip.png"};
+const char* const kPictures[] = {"chase.png", "side_720p.png", "grid.png", "strip.png", "chart.png"};
 
 void write_pictures(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
@@ -36,6 +37,7 @@ void write_pictures(const std::filesystem::path& dir) {
   TimeSeriesOptions ts;
   ts.width_px = 800;
   write_png(dir / kPictures[3], render_time_series(r, test::synthetic_episode(), ts));
+  write_png(dir / kPictures[4], render_chart_grid(r, {test::sample_line_chart(), test::sample_category_chart()}, 2, 640, 360));
 }
 
 // Runs only as the child of Determinism.SameBytesWithOneAndFourRasterThreads.

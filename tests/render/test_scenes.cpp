@@ -78,3 +78,41 @@ GridPicture sample_grid(bool with_heat, bool with_trajectory) {
 }
 
 }  // namespace satsim::render::test
+
+namespace satsim::render::test {
+
+LineChart sample_line_chart() {
+  LineChart c;
+  c.title = "sample line chart";
+  c.x_label = "epoch";
+  c.y_label = "value (units)";
+  c.note = "band: ±1 around the rising line";
+  ChartSeries rising{"rising", series_color(0), {}, {}, {}, {}, true};
+  ChartSeries flat{"flat", series_color(1), {}, {}, {}, {}, true};
+  for (int i = 0; i <= 10; ++i) {
+    const double x = 10.0 * i;
+    rising.x.push_back(x);
+    rising.y.push_back(i);
+    rising.lo.push_back(i - 1.0);
+    rising.hi.push_back(i + 1.0);
+    flat.x.push_back(x);
+    flat.y.push_back(2.0);
+  }
+  c.series = {rising, flat};
+  c.marks = {{40.0, series_color(0), "mark at 40"}};
+  return c;
+}
+
+LineChart sample_category_chart() {
+  LineChart c;
+  c.title = "sample category chart";
+  c.x_label = "arm";
+  c.y_label = "metric (units)";
+  c.note = "bars: 95 % interval";
+  c.categories = {"a", "b", "c"};
+  c.series = {{"first", series_color(0), {0, 1, 2}, {1, 2, 3}, {0.5, 1.5, 2.5}, {1.5, 2.5, 3.5}, false},
+              {"second", series_color(1), {0, 1, 2}, {3, 2, 1}, {2.0, 1.0, 0.0}, {4.0, 3.0, 2.0}, false}};
+  return c;
+}
+
+}  // namespace satsim::render::test

@@ -18,3 +18,16 @@ std::vector<car::StepRecord> synthetic_episode();
 GridPicture sample_grid(bool with_heat, bool with_trajectory);
 
 }  // namespace satsim::render::test
+
+#include "render/line_chart.h"
+
+namespace satsim::render::test {
+
+// Two series over x = 0..100: a rising line with a band of ±1 and a flat one without,
+// and a mark at x = 40.
+LineChart sample_line_chart();
+
+// Three categories, two series of points with interval bars.
+LineChart sample_category_chart();
+
+}  // namespace satsim::render::test

@@ -1,0 +1,17 @@
+#pragma once
+// report.md of a gridworld run: a page a person reads instead of the CSVs — what ran, the
+// key results with their intervals, and a link to every figure and picture of the run.
+
+#include <string>
+#include <vector>
+
+#include "config/gridworld_scenario.h"
+#include "runner/gridworld_experiment.h"
+
+namespace satsim::runner {
+
+// `pictures` are the run's picture files (names relative to the output folder, in order).
+std::string gridworld_report_md(const config::GridScenario& s, const std::vector<AlgorithmResult>& results,
+                                const std::vector<std::string>& pictures);
+
+}  // namespace satsim::runner
