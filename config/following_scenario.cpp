@@ -432,6 +432,7 @@ void read_output(Section& root, FollowingScenario& s) {
   if (!sec) return;
   s.output.log_rate_hz = sec->number("log_rate_hz", s.output.log_rate_hz, closed(0.0, 10000.0));
   s.output.segment_logs = sec->boolean("segment_logs", s.output.segment_logs);
+  s.output.figures = sec->boolean("figures", s.output.figures);
   s.output.checkpoint_every_s = sec->number("checkpoint_every_s", s.output.checkpoint_every_s, closed(0.0, 1e9));
   sec->finish();
 }
@@ -685,6 +686,7 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
                              {"danger_penalty", l.danger_penalty}}},
       {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz},
                              {"segment_logs", s.output.segment_logs},
+                             {"figures", s.output.figures},
                              {"checkpoint_every_s", s.output.checkpoint_every_s}}},
       {"render", toml::table{{"enabled", s.render.enabled},
                              {"every_s", s.render.every_s},

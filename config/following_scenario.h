@@ -94,6 +94,7 @@ struct FollowingLearnerSpec {
 struct OutputSpec {
   double log_rate_hz = 10.0;           // per-step CSV rows per simulated second; 0 = every physics step
   bool segment_logs = true;            // one CSV per test segment (the training log is always written)
+  bool figures = true;                 // pictures/ training curve, policy map, danger time (runner/following_figures.h)
   double checkpoint_every_s = 60.0;    // `satsim run`: a checkpoint at most this often (wall seconds), at the
                                        // boundaries after training and after a subject; 0 = only on a stop
 };

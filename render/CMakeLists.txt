@@ -11,6 +11,7 @@ add_library(satsim_render STATIC
   axis_ticks.cpp
   time_series.cpp
   line_chart.cpp
+  policy_map.cpp
   episode.cpp
   gridworld_picture.cpp)
 target_link_libraries(satsim_render

@@ -158,7 +158,7 @@ void draw_line_chart(Renderer& r, const LineChart& c, const ChartArea& area) {
     if (!s.line) {
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         const float xx = std::round(px(i));
-        if (!s.lo.empty()) {
+        if (!s.lo.empty() && s.hi[i] > s.lo[i]) {  // a zero-width interval is no interval: no bar
           const float top = sc.py(s.hi[i]), bottom = sc.py(s.lo[i]);
           r.rect(xx - 1, top, 2, std::max(1.0f, bottom - top), s.color);
           r.rect(xx - 4, std::round(top), 8, 2, s.color);

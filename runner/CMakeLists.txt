@@ -9,7 +9,7 @@ target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_g
   PRIVATE nlohmann_json::nlohmann_json satsim_warnings)
 # Pictures of runs (render/ on OSMesa): gridworld policy and value maps, car-following episodes.
 target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp gridworld_figures.cpp
-  gridworld_report.cpp episode_pictures.cpp)
+  gridworld_report.cpp episode_pictures.cpp following_figures.cpp following_report.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_render)
 # Car-following sweeps: their runs, metrics and report, on the sweep worker pool.
 target_sources(satsim_runner PRIVATE sweep_pool.cpp sweep_following.cpp)

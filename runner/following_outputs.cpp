@@ -11,6 +11,8 @@
 #include "render/car_scene.h"
 #include "render/episode.h"
 #include "runner/episode_pictures.h"
+#include "runner/following_figures.h"
+#include "runner/following_report.h"
 #include "sim/car/sensors.h"
 #include "sim/car/step_log.h"
 
@@ -268,7 +270,17 @@ OutputSet following_outputs(const config::FollowingScenario& s, const FollowingR
     std::snprintf(name, sizeof name, "logs/subject_%02d_passive.csv", sr.profile.index);
     out.add(name, sr.passive_log);
   }
+  std::vector<std::string> pictures;
+  if (s.output.figures) {
+    for (auto& [name, png] : following_figures(s, r)) {
+      pictures.push_back(name);
+      out.add(name, std::move(png));
+    }
+  }
   if (s.render.enabled) add_segment_pictures(out, s, r);
+  for (const auto& [name, bytes] : out.files())
+    if (name.rfind("pictures/subject_", 0) == 0) pictures.push_back(name);
+  out.add("report.md", following_report_md(s, r, pictures));
   out.add("scenario.toml", config::effective_scenario_toml(config::ScenarioSpec{s}));
   return out;
 }

@@ -13,6 +13,7 @@
 #include "render/car_scene.h"
 #include "render/gridworld_picture.h"
 #include "render/line_chart.h"
+#include "render/policy_map.h"
 #include "render/png_io.h"
 #include "render/time_series.h"
 #include "tests/render/test_scenes.h"
@@ -21,7 +22,7 @@ namespace satsim::render {
 namespace {
 
 constexpr const char* kChildOutEnv = "SATSIM_RENDER_CHILD_OUT";
-const char* const kPictures[] = {"chase.png", "side_720p.png", "grid.png", "strip.png", "chart.png"};
+const char* const kPictures[] = {"chase.png", "side_720p.png", "grid.png", "strip.png", "chart.png", "policy.png"};
 
 void write_pictures(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
@@ -38,6 +39,7 @@ void write_pictures(const std::filesystem::path& dir) {
   ts.width_px = 800;
   write_png(dir / kPictures[3], render_time_series(r, test::synthetic_episode(), ts));
   write_png(dir / kPictures[4], render_chart_grid(r, {test::sample_line_chart(), test::sample_category_chart()}, 2, 640, 360));
+  write_png(dir / kPictures[5], render_policy_map(r, test::sample_policy_map()));
 }
 
 // Runs only as the child of Determinism.SameBytesWithOneAndFourRasterThreads.

@@ -116,3 +116,31 @@ LineChart sample_category_chart() {
 }
 
 }  // namespace satsim::render::test
+
+namespace satsim::render::test {
+
+PolicyMap sample_policy_map() {
+  PolicyMap m;
+  m.title = "sample policy";
+  m.row_axis = "headway (s)";
+  m.col_axis = "inverse TTC (1/s)";
+  m.row_edges = {1.0, 2.0};
+  m.col_edges = {-0.3, 0.3};
+  m.action_names = {"none (0 N)", "small (10 N)", "large (25 N)"};
+  m.visited.assign(9, true);
+  m.visited[0] = false;
+  m.mu_a.assign(3, std::vector<double>(9));
+  m.mu_r = m.mu_a;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) {
+      const int i = row * 3 + col;
+      m.action.push_back((row + col) % 3);
+      for (int a = 0; a < 3; ++a) {
+        m.mu_a[static_cast<std::size_t>(a)][static_cast<std::size_t>(i)] = a == m.action.back() ? 0.6 : 0.2;
+        m.mu_r[static_cast<std::size_t>(a)][static_cast<std::size_t>(i)] = a == m.action.back() ? 0.1 : 0.45;
+      }
+    }
+  return m;
+}
+
+}  // namespace satsim::render::test

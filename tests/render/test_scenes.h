@@ -31,3 +31,12 @@ LineChart sample_line_chart();
 LineChart sample_category_chart();
 
 }  // namespace satsim::render::test
+
+#include "render/policy_map.h"
+
+namespace satsim::render::test {
+
+// 3 x 3 bins, three actions: action = (row + col) % 3, bin (0, 0) never visited, μ varying by bin.
+PolicyMap sample_policy_map();
+
+}  // namespace satsim::render::test

@@ -3,7 +3,8 @@ satsim_add_test(runner_test SOURCES statistics_test.cpp gridworld_experiment_tes
 target_sources(runner_test PRIVATE following_wilcoxon_test.cpp following_policy_test.cpp following_run_test.cpp
                following_training_test.cpp)
 # Pictures of runs: gridworld policy/value maps, car-following episode snapshots.
-target_sources(runner_test PRIVATE gridworld_pictures_test.cpp gridworld_figures_test.cpp episode_pictures_test.cpp)
+target_sources(runner_test PRIVATE gridworld_pictures_test.cpp gridworld_figures_test.cpp episode_pictures_test.cpp
+  following_figures_test.cpp)
 target_link_libraries(runner_test PRIVATE satsim_render)
 # `satsim render` end to end on the logs in tests/data (exit codes 0 and 2, nothing written on a bad log).
 add_test(NAME satsim_render_cli
