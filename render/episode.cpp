@@ -159,17 +159,19 @@ std::vector<std::filesystem::path> render_episode(const std::vector<car::StepRec
   for (const auto& seg : shown) {
     for (const SnapshotPlan* p : seg) wanted_thumb[p->record_index] = true;
   }
-  for (const SnapshotPlan& p : plans) {
-    const bool need_thumb = wanted_thumb.count(p.record_index) != 0;
-    if (!opt.write_snapshots && !need_thumb) continue;
-    const Image snap = render_snapshot(r, recs[p.record_index], opt.scene);
-    if (opt.write_snapshots) {
+  if (opt.write_snapshots) {
+    for (const SnapshotPlan& p : plans) {
       const std::filesystem::path path = out_dir / p.file_name;
-      write_png(path, snap);
+      write_png(path, render_snapshot(r, recs[p.record_index], opt.scene));
       written.push_back(path);
     }
-    if (need_thumb) thumbs[p.record_index] = resize_area(snap, tw, th);
   }
+  // Thumbnails are drawn at their own size rather than shrunk from the snapshot: the HUD
+  // then lays out for the small picture (hud_layout keeps its text readable).
+  SceneOptions thumb_scene = opt.scene;
+  thumb_scene.width_px = tw;
+  thumb_scene.height_px = th;
+  for (const auto& [index, wanted] : wanted_thumb) thumbs[index] = render_snapshot(r, recs[index], thumb_scene);
 
   for (std::size_t s = 0; s < shown.size(); ++s) {
     const int seg = first_seg + static_cast<int>(s);

@@ -27,8 +27,9 @@ struct EpisodeRenderOptions {
   double snapshot_every_s = 5.0;   // periodic snapshots at 0, N, 2N, ... s; <= 0 turns them off
   double min_event_gap_s = 1.0;    // an event closer than this to the last one of its kind is not snapped
   double segment_s = 60.0;         // one filmstrip per segment [k*segment_s, (k+1)*segment_s)
-  int filmstrip_columns = 4;
-  int thumbnail_width_px = 320;    // thumbnail height keeps the snapshot's aspect ratio
+  int filmstrip_columns = 3;
+  int thumbnail_width_px = 426;    // thumbnail height keeps the snapshot's aspect ratio; thumbnails are
+                                   // drawn at this size (not shrunk), so their HUD text stays readable
   int max_thumbnails = 24;         // more snapshots in a segment are sampled evenly
   int strip_panel_height_px = 70;
   bool write_snapshots = true;     // false: filmstrips only

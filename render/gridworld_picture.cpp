@@ -27,6 +27,43 @@ Rgba8 ramp(double t) {
   return {mix(kRamp[i].r, kRamp[i + 1].r), mix(kRamp[i].g, kRamp[i + 1].g), mix(kRamp[i].b, kRamp[i + 1].b)};
 }
 
+// Diverging blue-white-red ramp for values of both signs: white at 0, so a sign is seen at
+// a glance (Q of a world with penalties runs from about -1 to 1).
+constexpr std::array<Rgba8, 5> kDiverging = {Rgba8{33, 102, 172}, Rgba8{146, 197, 222}, Rgba8{247, 247, 247},
+                                            Rgba8{244, 165, 130}, Rgba8{178, 24, 43}};
+
+template <std::size_t N>
+Rgba8 interpolate(const std::array<Rgba8, N>& stops, double t) {
+  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(N - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(t), N - 2);
+  const double f = t - static_cast<double>(i);
+  auto mix = [f](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(std::lround(a + (b - a) * f)); };
+  return {mix(stops[i].r, stops[i + 1].r), mix(stops[i].g, stops[i + 1].g), mix(stops[i].b, stops[i + 1].b)};
+}
+
+// The heat scale of a picture: lo..hi on the ramp, or -m..m on the diverging ramp when the
+// values have both signs.
+struct HeatScale {
+  double lo = 0.0, hi = 1.0;
+  bool diverging = false;
+  Rgba8 color(double v) const {
+    return diverging ? interpolate(kDiverging, (v - lo) / (hi - lo)) : ramp((v - lo) / (hi - lo));
+  }
+};
+
+HeatScale heat_scale(const std::vector<double>& heat) {
+  HeatScale h;
+  if (heat.empty()) return h;
+  const auto [mn, mx] = std::minmax_element(heat.begin(), heat.end());
+  if (*mn < 0.0 && *mx > 0.0) {
+    const double m = std::max(-*mn, *mx);
+    return {-m, m, true};
+  }
+  h.lo = *mn;
+  h.hi = *mx > *mn ? *mx : *mn + 1.0;
+  return h;
+}
+
 Rgba8 kind_color(CellKind k) {
   switch (k) {
     case CellKind::obstacle:
@@ -81,6 +118,10 @@ void check_grid_picture(const GridPicture& pic) {
   if (!pic.heat.empty() && pic.heat.size() != 4 * n) {
     throw std::invalid_argument("GridPicture.heat: expected empty or 4 * width * height entries");
   }
+  for (const GridBump& b : pic.collisions) {
+    if (b.x < 0 || b.y < 0 || b.x >= pic.width || b.y >= pic.height || b.action < 0 || b.action > 3)
+      throw std::invalid_argument("GridPicture.collisions: outside the grid or not an action 0..3");
+  }
   for (const GridCell& c : pic.trajectory) {
     if (c.x < 0 || c.y < 0 || c.x >= pic.width || c.y >= pic.height) {
       throw std::invalid_argument("GridPicture.trajectory: cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
@@ -96,6 +137,8 @@ GridLayout grid_layout(const GridPicture& pic, const GridPictureOptions& opt) {
   l.grid_y_px = opt.margin_px + opt.title_px;
   l.width_px = 2 * opt.margin_px + pic.width * opt.cell_px + (pic.heat.empty() ? 0 : opt.colorbar_px);
   l.height_px = l.grid_y_px + pic.height * opt.cell_px + opt.margin_px;
+  // A short grid still has room for the colour bar (60 px at least) and the wedge key under it.
+  if (!pic.heat.empty()) l.height_px = std::max(l.height_px, l.grid_y_px + 22 + 60 + 26 + 44 + 4 + opt.margin_px);
   return l;
 }
 
@@ -110,12 +153,7 @@ Image render_gridworld(Renderer& r, const GridPicture& pic, const GridPictureOpt
   auto cell_y = [&](int y) { return static_cast<float>(l.grid_y_px + y * l.cell_px); };
   const int font = std::max(9, l.cell_px / 3);
 
-  double lo = 0.0, hi = 1.0;
-  if (!pic.heat.empty()) {
-    const auto [mn, mx] = std::minmax_element(pic.heat.begin(), pic.heat.end());
-    lo = *mn;
-    hi = *mx > *mn ? *mx : *mn + 1.0;
-  }
+  const HeatScale scale = heat_scale(pic.heat);
   for (int y = 0; y < pic.height; ++y) {
     for (int x = 0; x < pic.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y * pic.width + x);
@@ -134,7 +172,7 @@ Image render_gridworld(Renderer& r, const GridPicture& pic, const GridPictureOpt
           };
           const double v = pic.heat[4 * i + static_cast<std::size_t>(a)];
           r.triangle(c, pull(edges[static_cast<std::size_t>(a)][0]), pull(edges[static_cast<std::size_t>(a)][1]),
-                     ramp((v - lo) / (hi - lo)));
+                     scale.color(v));
         }
       }
       const char* letter = kind_letter(kind);
@@ -167,24 +205,53 @@ Image render_gridworld(Renderer& r, const GridPicture& pic, const GridPictureOpt
     r.rect_outline(e.x - 2 * w, e.y - 2 * w, 4 * w, 4 * w, std::max(1.0f, w / 2), kGridTrajectory);
   }
 
+  // Collisions: a red bar along the edge the agent hit (drawn over the trajectory).
+  const float bump_w = std::max(3.0f, 0.12f * cell);
+  for (const GridBump& b : pic.collisions) {
+    const float x0 = cell_x(b.x), y0 = cell_y(b.y);
+    switch (b.action) {
+      case 0: r.rect(x0, y0, cell, bump_w, kGridCollision); break;
+      case 1: r.rect(x0, y0 + cell - bump_w, cell, bump_w, kGridCollision); break;
+      case 2: r.rect(x0 + cell - bump_w, y0, bump_w, cell, kGridCollision); break;
+      default: r.rect(x0, y0, bump_w, cell, kGridCollision); break;
+    }
+  }
+
   if (opt.title_px > 0 && !pic.title.empty()) {
     r.text(static_cast<float>(opt.margin_px), static_cast<float>(opt.margin_px + opt.title_px - 10), pic.title, 15,
            kLabel);
   }
   if (!pic.heat.empty()) {
     const float bx = cell_x(pic.width) + 18, by = cell_y(0) + 22;
-    const float bh = std::max(60.0f, cell * static_cast<float>(pic.height) - 44), bw = 16;
+    constexpr float kKeyPx = 44;  // the wedge key under the bar
+    const float bh = std::max(60.0f, cell * static_cast<float>(pic.height) - 44 - kKeyPx - 30), bw = 16;
     r.text(bx, by - 8, pic.heat_title, 13, kLabel);
     const int steps = static_cast<int>(bh);
     for (int k = 0; k < steps; ++k) {
-      r.rect(bx, by + static_cast<float>(k), bw, 1, ramp(1.0 - static_cast<double>(k) / (steps - 1)));
+      const double t = 1.0 - static_cast<double>(k) / (steps - 1);
+      r.rect(bx, by + static_cast<float>(k), bw, 1, scale.color(scale.lo + t * (scale.hi - scale.lo)));
     }
     r.rect_outline(bx - 1, by - 1, bw + 2, bh + 2, 1, kLabel);
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.3g", hi);
+    std::snprintf(buf, sizeof buf, "%.3g", scale.hi);
     r.text(bx + bw + 4, by + 9, buf, 11, kLabel);
-    std::snprintf(buf, sizeof(buf), "%.3g", lo);
+    std::snprintf(buf, sizeof buf, "%.3g", scale.lo);
     r.text(bx + bw + 4, by + bh, buf, 11, kLabel);
+    if (scale.diverging) r.text(bx + bw + 4, std::round(by + bh / 2) + 4, "0", 11, kLabel);
+    // Key: which wedge of a cell is which action.
+    const float kx = bx, ky = by + bh + 26;
+    r.text(kx, ky - 6, "wedge = action", 10, kLabel);
+    const Vec2 c{kx + kKeyPx / 2, ky + kKeyPx / 2};
+    const Vec2 tl{kx, ky}, tr{kx + kKeyPx, ky}, br{kx + kKeyPx, ky + kKeyPx}, bl{kx, ky + kKeyPx};
+    const Rgba8 light{225, 225, 225}, dark{190, 190, 190};
+    r.triangle(c, tl, tr, light);
+    r.triangle(c, br, bl, light);
+    r.triangle(c, tr, br, dark);
+    r.triangle(c, bl, tl, dark);
+    r.text(c.x - 4, ky + 13, "N", 10, kLabel);
+    r.text(c.x - 3, ky + kKeyPx - 4, "S", 10, kLabel);
+    r.text(kx + kKeyPx - 10, c.y + 4, "E", 10, kLabel);
+    r.text(kx + 2, c.y + 4, "W", 10, kLabel);
   }
   return r.finish();
 }

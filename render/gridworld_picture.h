@@ -1,7 +1,10 @@
 #pragma once
 // Pictures of a gridworld: the world (obstacles, start, goal, hazards), each cell's
 // chosen actions as arrows (as in the paper's Figure 1), an optional heat map of a
-// per-cell-per-action value (μA, μR, G or L) and an optional test trajectory.
+// per-cell-per-action value (μA, μR, G or L) and an optional test trajectory with its
+// collisions marked. A heat map has a key (which wedge of a cell is which action) under its
+// colour bar; values of both signs use a diverging scale centred at 0 (blue below, red
+// above), values of one sign a light-to-dark ramp.
 //
 // The input is plain data filled by the caller (the runner converts its tables), so
 // render/ knows nothing of the learner or the gridworld simulator.
@@ -25,6 +28,14 @@ struct GridCell {
   int y = 0;  // row, 0 = north (top of the picture); North moves to y - 1
 };
 
+// A collision of the test trial: the agent in cell (x, y) moved toward `action` (a
+// GridAction bit index, 0..3 = N, S, E, W) into a wall or the border and stayed.
+struct GridBump {
+  int x = 0;
+  int y = 0;
+  int action = 0;
+};
+
 struct GridPicture {
   int width = 0;
   int height = 0;
@@ -33,6 +44,7 @@ struct GridPicture {
   std::vector<double> heat;               // empty, or 4 per cell in N, S, E, W order
   std::string heat_title;                 // e.g. "μA", "L"; shown on the colour bar
   std::vector<GridCell> trajectory;       // cells visited, in order; may be empty
+  std::vector<GridBump> collisions;       // the trial's collisions: a red bar on the edge hit
   std::string title;                      // shown above the grid
 };
 
@@ -50,6 +62,7 @@ inline constexpr Rgba8 kGridGoal{80, 195, 100};
 inline constexpr Rgba8 kGridHazard{240, 110, 110};
 inline constexpr Rgba8 kGridArrow{20, 20, 20};
 inline constexpr Rgba8 kGridTrajectory{30, 80, 230};
+inline constexpr Rgba8 kGridCollision{230, 0, 0};
 
 // Where the grid sits in the picture.
 struct GridLayout {

@@ -66,8 +66,12 @@ void banner(Renderer& r, const HudLayout& l, const PixelRect& rc, Rgba8 c, const
 
 }  // namespace
 
+// Below this scale (pictures under about 305 px high, like filmstrip thumbnails) the HUD
+// stops shrinking: its text stays 11 px and readable, and the HUD covers more of the scene.
+constexpr double kMinHudScale = 11.0 / 13.0;
+
 HudLayout hud_layout(int width_px, int height_px) {
-  const double s = static_cast<double>(height_px) / 360.0;
+  const double s = std::max(static_cast<double>(height_px) / 360.0, kMinHudScale);
   HudLayout l;
   l.font_px = std::max(8, scaled(13, s));
   const int pad = scaled(8, s);

@@ -2,7 +2,9 @@
 // The heads-up display over a car-following snapshot: time, speeds, headway,
 // inverse TTC against its danger threshold, pedal and brake bars, haptic force,
 // driver attention and the learner's state bin. Layout scales with picture height
-// (designed at 640x360) and is exposed so tests can find each element's pixels.
+// (designed at 640x360), but no smaller than 11 px text (pictures under ~305 px high, such
+// as filmstrip thumbnails, keep a readable HUD), and is exposed so tests can find each
+// element's pixels.
 
 #include "render/car_scene.h"
 #include "render/renderer.h"

@@ -19,6 +19,7 @@ constexpr Rgba8 kLabel{30, 30, 30};
 constexpr Rgba8 kThreshold{215, 30, 30};
 constexpr Rgba8 kEyesOffShade{255, 215, 120, 110};
 constexpr Rgba8 kCollision{150, 0, 140};
+constexpr Rgba8 kClip{200, 0, 0};
 constexpr Rgba8 kHeadway{30, 90, 200};
 constexpr Rgba8 kInverseTtc{20, 140, 120};
 constexpr Rgba8 kPedal{50, 160, 70};
@@ -49,11 +50,33 @@ struct Frame {
   }
 };
 
+// Draws the series; a value off the panel's scale is drawn on its edge with a clip mark
+// (a short bar just outside the edge), and the panel says so at its right end, so a flat
+// line on an edge is never mistaken for the data.
 void plot_series(Renderer& r, const Frame& fr, std::span<const car::StepRecord> recs,
                  const std::function<double(const car::StepRecord&)>& value, Rgba8 color) {
   for (std::size_t i = 1; i < recs.size(); ++i) {
     r.line({fr.px(recs[i - 1].time_s), fr.py(value(recs[i - 1]))}, {fr.px(recs[i].time_s), fr.py(value(recs[i]))},
            1.6f, color);
+  }
+  bool above = false, below = false;
+  for (const auto& rec : recs) {
+    const double v = value(rec);
+    if (std::isnan(v)) continue;  // no value, nothing to mark
+    const float xx = std::round(fr.px(rec.time_s));
+    if (v > fr.hi) {
+      r.rect(xx - 1, fr.y - 5, 3, 4, kClip);
+      above = true;
+    } else if (v < fr.lo) {
+      r.rect(xx - 1, fr.y + fr.h + 1, 3, 4, kClip);
+      below = true;
+    }
+  }
+  if (above || below) {
+    const std::string t = std::string(above ? "↑" : "") + (below ? "↓" : "") + " off scale (marked)";
+    const float w = static_cast<float>(r.text_width(t, kFontPx));
+    r.rect(fr.x + fr.w - w - 8, fr.y + fr.h - 16, w + 6, 14, {255, 255, 255, 220});
+    r.text(fr.x + fr.w - w - 5, fr.y + fr.h - 5, t, kFontPx, kClip);
   }
 }
 
@@ -101,11 +124,16 @@ void draw_time_series(Renderer& r, std::span<const car::StepRecord> recs, double
          static_cast<float>(time_series_height_px(opt)), kBackground);
   double max_force = opt.max_haptic_force_N;
   double max_ittc = 2.0 * opt.danger_inverse_ttc_per_s;
+  double max_headway = opt.headway_full_scale_s;
   for (const auto& rec : recs) {
     max_force = std::max(max_force, rec.haptic_force_N);
     max_ittc = std::max(max_ittc, std::min(rec.inverse_ttc_per_s, 4.0));
+    if (std::isfinite(rec.headway_s)) max_headway = std::max(max_headway, std::min(rec.headway_s, opt.headway_max_scale_s));
   }
-  const Panel panels[4] = {{"headway s", 0.0, opt.headway_full_scale_s, opt.danger_headway_s},
+  // The headway axis grows with the data (a 5 s headway is not drawn as 4 s), up to a
+  // whole multiple of 1 s, and at most headway_max_scale_s; beyond that values are marked.
+  max_headway = std::ceil(max_headway - 1e-9);
+  const Panel panels[4] = {{"headway s", 0.0, max_headway, opt.danger_headway_s},
                            {"1/TTC /s", -max_ittc / 2, max_ittc, opt.danger_inverse_ttc_per_s},
                            {"pedal", 0.0, 1.0, std::nan("")},
                            {"haptic N", 0.0, max_force, std::nan("")}};

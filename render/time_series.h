@@ -1,7 +1,8 @@
 #pragma once
 // A time-series strip of one stretch of an episode: headway, inverse TTC, pedal
 // position (with brake) and haptic force, stacked panels sharing a time axis, with
-// danger thresholds, eyes-off intervals shaded and collisions marked.
+// danger thresholds, eyes-off intervals shaded and collisions marked. A value off its
+// panel's scale sits on the edge with a red clip mark outside it, and the panel says so.
 
 #include <span>
 
@@ -16,7 +17,8 @@ struct TimeSeriesOptions {
   int panel_height_px = 80;
   double danger_headway_s = 0.7;
   double danger_inverse_ttc_per_s = 0.25;
-  double headway_full_scale_s = 4.0;   // headway axis 0..this (values above are clipped)
+  double headway_full_scale_s = 4.0;   // headway axis at least 0..this, grown to the stretch's largest headway
+  double headway_max_scale_s = 10.0;   // ... but no further (the sensors' cap); values off any axis are marked
   double max_haptic_force_N = 30.0;    // force axis 0..max(this, largest force in the stretch)
 };
 

@@ -62,7 +62,7 @@ std::string bin_range(const std::array<double, 8>& edges, int bin, int precision
   const double hi = bin == 8 ? 1e300 : edges[static_cast<std::size_t>(bin)];
   if (bin == 0) std::snprintf(buf, sizeof buf, "< %.*f", precision, hi);
   else if (bin == 8) std::snprintf(buf, sizeof buf, ">= %.*f", precision, lo);
-  else std::snprintf(buf, sizeof buf, "%.*f-%.*f", precision, lo, precision, hi);
+  else std::snprintf(buf, sizeof buf, "[%.*f, %.*f)", precision, lo, precision, hi);  // "-0.30--0.15" misread
   return buf;
 }
 

@@ -154,8 +154,11 @@ render::GridPicture policy_picture(learner::Algorithm algorithm, const learner::
   render::GridPicture pic = world_picture(map);
   pic.action_mask = chosen_actions(algorithm, tables, params, map);
   for (std::uint32_t c : trial.cells) pic.trajectory.push_back({map.x_of(c), map.height - 1 - map.y_of(c)});
+  // grid::Action N, S, E, W are render::GridAction bit indices 0..3 (North is up in both).
+  for (const auto& [c, direction] : trial.bumps)
+    pic.collisions.push_back({map.x_of(c), map.height - 1 - map.y_of(c), static_cast<int>(direction)});
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%s: %s; test trial %d steps, %d collisions%s",
+  std::snprintf(buf, sizeof buf, "%s: %s; test trial %d steps, %d collisions (red edges)%s",
                 std::string(learner::algorithm_name(algorithm)).c_str(),
                 learner::table_kind(algorithm) == learner::TableKind::Q
                     ? "greedy on Q"

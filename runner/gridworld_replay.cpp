@@ -41,7 +41,10 @@ TrialReplay replay_test_trial(learner::Algorithm algorithm, const learner::Table
     const std::uint32_t direction = world.actual_direction(a, peek);
     const grid::GridStep r = world.step(s, a, rng);
     ++t.steps;
-    if (r.collided) ++t.collisions;
+    if (r.collided) {
+      ++t.collisions;
+      t.bumps.emplace_back(s, direction);
+    }
     if (r.hazard) {
       ++t.hazards;
       t.cells.push_back(neighbour_cell(world.map(), s, direction));

@@ -5,6 +5,7 @@
 // with a seed of the caller's choosing, recording every cell visited.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "learner/algorithm.h"
@@ -21,6 +22,9 @@ struct TrialReplay {
   std::vector<std::uint32_t> cells;
   int steps = 0;
   int collisions = 0;
+  // Each collision: the cell the agent stayed in and the direction it moved (grid::Action,
+  // after slip) into a wall or the border, in order.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bumps;
   int hazards = 0;
   bool reached = false;  // entered the goal within step_cap steps
 };

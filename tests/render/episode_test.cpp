@@ -86,7 +86,7 @@ TEST(Episode, WritesTheExpectedFilesAsReadablePngs) {
       EXPECT_EQ(png.width_px, 320) << f;
       EXPECT_EQ(png.height_px, 180) << f;
     } else {
-      EXPECT_EQ(png.width_px, 4 * 160 + 5 * 8) << f;
+      EXPECT_EQ(png.width_px, 3 * 160 + 4 * 8) << f;  // three thumbnail columns with 8 px padding
       EXPECT_GT(png.height_px, 300) << f;
     }
   }

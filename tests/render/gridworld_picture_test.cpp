@@ -86,6 +86,33 @@ TEST(GridPicture, TrajectoryIsDrawnBetweenCellCentres) {
   EXPECT_NE(im.at(cell_pixels(l, 2, 2).x0 + 5, cell_pixels(l, 2, 2).cy), kGridTrajectory);
 }
 
+TEST(GridPicture, CollisionIsARedBarOnTheEdgeHit) {
+  const GridPicture g = test::sample_grid(false, true);  // bumps north at (0, 0)
+  Renderer r(16, 16);
+  const Image im = render_gridworld(r, g, GridPictureOptions{});
+  const CellPixels c = cell_pixels(grid_layout(g, GridPictureOptions{}), 0, 0);
+  EXPECT_EQ(im.at(c.x0 + 6, c.y0 + 2), kGridCollision);   // along the northern edge
+  EXPECT_NE(im.at(c.x0 + 6, c.y0 + 36), kGridCollision);  // not the southern one
+  EXPECT_NE(im.at(c.x0 + 2, c.y0 + 20), kGridCollision);  // nor the western one
+}
+
+TEST(GridPicture, ValuesOfBothSignsUseAScaleCentredAtZero) {
+  GridPicture g = test::sample_grid(true, false);
+  g.action_mask.clear();
+  for (double& v : g.heat) v = 0.5;
+  const std::size_t i = 2;   // cell (2, 0): N = -1 (the lowest), S = 0, E = 0.5, W = 1
+  g.heat[4 * i + 0] = -1.0;
+  g.heat[4 * i + 1] = 0.0;
+  g.heat[4 * i + 3] = 1.0;
+  Renderer r(16, 16);
+  const Image im = render_gridworld(r, g, GridPictureOptions{});
+  const CellPixels c = cell_pixels(grid_layout(g, GridPictureOptions{}), 2, 0);
+  const Rgba8 north = im.at(c.cx, c.y0 + 5), south = im.at(c.cx, c.y0 + 35), west = im.at(c.x0 + 5, c.cy);
+  EXPECT_EQ(south, (Rgba8{247, 247, 247, 255}));  // zero: the neutral middle, whatever the range
+  EXPECT_GT(north.b, north.r);                    // below zero: blue
+  EXPECT_GT(west.r, west.b);                      // above zero: red
+}
+
 TEST(GridPicture, RejectsInconsistentInput) {
   GridPicture g = test::sample_grid(false, false);
   g.cells.pop_back();
@@ -100,6 +127,9 @@ TEST(GridPicture, RejectsInconsistentInput) {
   EXPECT_THROW(check_grid_picture(g), std::invalid_argument);
   g = test::sample_grid(true, false);
   g.heat.resize(47);
+  EXPECT_THROW(check_grid_picture(g), std::invalid_argument);
+  g = test::sample_grid(false, true);
+  g.collisions = {{0, 0, 4}};  // not an action
   EXPECT_THROW(check_grid_picture(g), std::invalid_argument);
 }
 

@@ -102,3 +102,18 @@ TEST(Hud, LayoutScalesWithHeight) {
 
 }  // namespace
 }  // namespace satsim::render
+
+namespace satsim::render {
+namespace {
+
+TEST(Hud, TextStaysReadableInThumbnails) {
+  // A filmstrip thumbnail (426 x 240) keeps 11 px text instead of shrinking to 9 px.
+  EXPECT_EQ(hud_layout(426, 240).font_px, 11);
+  EXPECT_EQ(hud_layout(640, 360).font_px, 13);
+  // ... and its HUD still fits across the thumbnail: text panel left of the alarm boxes.
+  const HudLayout l = hud_layout(426, 240);
+  EXPECT_LE(l.text_panel.x + l.text_panel.w, l.eyes_box.x);
+}
+
+}  // namespace
+}  // namespace satsim::render

@@ -73,7 +73,10 @@ GridPicture sample_grid(bool with_heat, bool with_trajectory) {
     g.heat.resize(48);
     for (std::size_t i = 0; i < 48; ++i) g.heat[i] = static_cast<double>(i % 7) / 6.0;
   }
-  if (with_trajectory) g.trajectory = {{0, 2}, {0, 1}, {0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  if (with_trajectory) {
+    g.trajectory = {{0, 2}, {0, 1}, {0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}};
+    g.collisions = {{0, 0, 0}};  // bumped into the northern border at the top-left cell
+  }
   return g;
 }
 

@@ -14,7 +14,8 @@ car::StepRecord sample_record();
 // 20 s at 10 Hz: a closing gap, danger from 8.0 s, a collision at 12.5 s, action changes at 3.0 s and 15.0 s.
 std::vector<car::StepRecord> synthetic_episode();
 
-// 4 x 3 world like the paper's Figure 1: start bottom-left, goal top-right, one obstacle, one hazard.
+// 4 x 3 world like the paper's Figure 1: start bottom-left, goal top-right, one obstacle, one hazard;
+// the trajectory bumps once into the northern border at the top-left cell.
 GridPicture sample_grid(bool with_heat, bool with_trajectory);
 
 }  // namespace satsim::render::test

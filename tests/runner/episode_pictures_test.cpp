@@ -71,7 +71,7 @@ TEST(EpisodePictures, AddsSnapshotsThenFilmstripUnderThePrefix) {
   EXPECT_EQ(snap.width_px, 160);
   EXPECT_EQ(snap.height_px, 90);
   const render::PngFile strip = render::read_png(dir / "episodes/subject03/filmstrip_seg000.png");
-  EXPECT_EQ(strip.width_px, 4 * 80 + 5 * 8);  // four thumbnail columns with 8 px padding
+  EXPECT_EQ(strip.width_px, 3 * 80 + 4 * 8);  // three thumbnail columns with 8 px padding
   std::filesystem::remove_all(dir);
 }
 
