@@ -68,6 +68,7 @@ void write_tables(const std::vector<std::filesystem::path>& dirs, const std::fil
   runner::OutputSet files;
   files.add("results.csv", tables.results_csv);
   files.add("report.md", tables.report_md);
+  for (const auto& [name, png] : tables.figures) files.add(name, png);
   files.write_to(out);
 }
 

@@ -1,9 +1,12 @@
 #include "runner/sweep_following.h"
 
+#include "runner/sweep_figures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -318,7 +321,39 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
         "a metric a run leaves undefined, such as danger_reduction without passive danger, is not counted in *n*).\n\n"
         "## Per configuration\n\n" +
         configuration_table(plan, g, metrics) + "\n## Paired comparisons\n\n" + paired_section(plan, g, metrics);
-  return {csv, md};
+
+  auto index_of = [](const char* name) {
+    const auto* it = std::find_if(std::begin(kFollowingSweepMetrics), std::end(kFollowingSweepMetrics),
+                                  [&](const char* m) { return std::string(m) == name; });
+    return static_cast<std::size_t>(it - std::begin(kFollowingSweepMetrics));
+  };
+  SweepFigureSpec spec;
+  spec.unit = "one run";
+  for (std::size_t a : g.shown) spec.axes.push_back(plan.axes[a]);
+  spec.panels = {
+      {"Share of time in imminent danger", "danger fraction",
+       {{"haptic", index_of("danger_fraction_haptic")}, {"passive", index_of("danger_fraction_passive")}}},
+      {"Collision steps in the test segments", "collision steps",
+       {{"haptic", index_of("collisions_haptic")}, {"passive", index_of("collisions_passive")}}},
+      {"Workload (windowed foot effort)", "effort (N)",
+       {{"haptic", index_of("workload_haptic")}, {"passive", index_of("workload_passive")}}},
+      {"States in which the policy pushes", "states (of 81)", {{"", index_of("policy_force_states")}}}};
+  std::vector<SweepUnit> units;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {  // metrics[i] is plan.runs[i]'s
+    SweepUnit u;
+    for (std::size_t a : g.shown) u.axis_values.push_back(plan.runs[i].values[a]);
+    for (const auto& v : metrics[i]) u.metrics.push_back(v ? *v : std::nan(""));
+    units.push_back(std::move(u));
+  }
+  SweepTables out{csv, md, {}};
+  std::string error;
+  try {
+    out.figures = sweep_figures(plan.name, spec, units);
+  } catch (const std::runtime_error& e) {  // no off-screen rendering: the tables still stand
+    error = e.what();
+  }
+  out.report_md += sweep_figures_md(out.figures, error);
+  return out;
 }
 
 }  // namespace satsim::runner

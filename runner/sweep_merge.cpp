@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -9,6 +11,7 @@
 #include "runner/converged_to.h"
 #include "runner/statistics.h"
 #include "runner/report_text.h"
+#include "runner/sweep_figures.h"
 #include "runner/sweep_following.h"
 #include "runner/sweep_plan.h"
 #include "runner/sweep_results.h"
@@ -215,7 +218,28 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
   md += any ? "Each arm against the first of its configuration, on units that share seed and world "
               "(Δ = arm − first; a negative Δ collisions means fewer collisions).\n\n" + table
             : std::string("None: no configuration has two arms that share seeds and worlds.\n");
-  return {csv, md};
+
+  SweepFigureSpec spec;
+  spec.axes = shown;
+  spec.unit = "one world of one run";
+  spec.panels = {{"Steady test path length", "path length (steps)", {{"", 0}}},
+                 {"Steady collisions per test trial", "collisions (per trial)", {{"", 1}}},
+                 {"Convergence epoch (units that converged)", "learning epoch", {{"", 2}}}};
+  std::vector<SweepUnit> units;
+  for (const auto& ck : config_order)
+    for (const auto& key : config_arms[ck])
+      for (const Unit& u : configs[key].units)
+        units.push_back({config_cells[ck], configs[key].label,
+                         {u.path, u.collisions, u.convergence < 0 ? std::nan("") : u.convergence}});
+  SweepTables out{csv, md, {}};
+  std::string error;
+  try {
+    out.figures = sweep_figures(plan.name, spec, units);
+  } catch (const std::runtime_error& e) {  // no off-screen rendering: the tables still stand
+    error = e.what();
+  }
+  out.report_md += sweep_figures_md(out.figures, error);
+  return out;
 }
 
 }  // namespace satsim::runner

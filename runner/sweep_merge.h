@@ -9,12 +9,14 @@
 //              convergence epoch; the unit is one world of one run (its learners pooled).
 //              Paired comparisons: within a configuration of the unpaired axes, every arm
 //              (paired axis values and algorithm) against the first, on the units that
-//              share seed and world.
+//              share seed and world. Then the figures, linked.
+// pictures/by_<axis>.png  each metric against each axis (runner/sweep_figures.h)
 //
 // Both depend only on the plan and the runs' files, so merging the shards of a sweep
 // gives the same bytes as an unsharded run.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@ namespace satsim::runner {
 struct SweepTables {
   std::string results_csv;
   std::string report_md;
+  std::map<std::string, std::string> figures;  // pictures/by_<axis>.png -> PNG (runner/sweep_figures.h)
 };
 
 // Throws InputError when the folders hold different sweeps or a run is not finished.

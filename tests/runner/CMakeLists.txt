@@ -19,7 +19,7 @@ add_test(NAME satsim_gridworld_pictures_cli
 satsim_add_test(sweep_test SOURCES sweep_file_test.cpp sweep_plan_test.cpp sweep_execution_test.cpp sweep_emit_test.cpp
   LIBS satsim_runner)
 # satsim bench paper as sweeps: the shipped files at a scale, results read back, report from shards.
-target_sources(sweep_test PRIVATE sweep_paper_test.cpp sweep_results_test.cpp)
+target_sources(sweep_test PRIVATE sweep_paper_test.cpp sweep_results_test.cpp sweep_figures_test.cpp)
 # Output folders: default place, whose run, replaced whole (runner/run_folder.h).
 target_sources(sweep_test PRIVATE run_folder_test.cpp)
 # The merge command a sharded sweep prints (runner/merge_hint.h).

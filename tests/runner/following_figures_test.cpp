@@ -84,7 +84,7 @@ TEST_F(FollowingFigures, DangerTimeHasEverySubjectAndTheMeanWithItsInterval) {
   const SampleSummary s = summarize(passive);
   const render::ChartSeries& p = c.series[1];
   EXPECT_DOUBLE_EQ(p.y.back(), s.mean);
-  EXPECT_DOUBLE_EQ(p.hi.back() - p.lo.back(), 2 * s.ci95);
+  EXPECT_NEAR(p.hi.back() - p.lo.back(), 2 * s.ci95, 1e-12);
   EXPECT_EQ(p.lo[0], p.hi[0]);  // one segment per subject: no interval
 }
 

@@ -67,6 +67,11 @@ TEST(SweepExecution, ThreeShardsMergedEqualTheUnshardedRun) {
   EXPECT_EQ(one_folder.report_md, expected.report_md);
   EXPECT_EQ(three_folders.results_csv, expected.results_csv);
   EXPECT_EQ(three_folders.report_md, expected.report_md);
+  // The figures, one per axis but the seed, are the same bytes from shards too.
+  EXPECT_EQ(expected.figures.size(), 3u);
+  EXPECT_TRUE(expected.figures.count("pictures/by_world_rc.png"));
+  EXPECT_TRUE(three_folders.figures == expected.figures);
+  EXPECT_NE(expected.report_md.find("](pictures/by_world_rc.png)"), std::string::npos);
   // Each run's own files are the same bytes too, whatever shard and thread count made them.
   for (const auto& r : t.plan.runs)
     EXPECT_EQ(read_file(whole / "runs" / r.id / "curve.csv"), read_file(shared / "runs" / r.id / "curve.csv"));
