@@ -146,7 +146,7 @@ void report(const std::vector<std::filesystem::path>& dirs, const std::filesyste
     runner::OutputSet files;
     files.add("results.csv", tables.results_csv);
     files.add("report.md", tables.report_md);
-  for (const auto& [name, png] : tables.figures) files.add(name, png);
+    for (const auto& [name, png] : tables.figures) files.add(name, png);
     files.write_to(out / folder);
   }
   if (dirs.front() != out) {
