@@ -16,8 +16,8 @@ constexpr Rgba8 kAxis{60, 60, 60};
 constexpr Rgba8 kGrid{228, 228, 228};
 constexpr Rgba8 kLabel{30, 30, 30};
 constexpr Rgba8 kNote{90, 90, 90};
-constexpr int kTitleFontPx = 14;
-constexpr int kFontPx = 12;
+constexpr int kTitleFontPx = 15;  // sizes shared with the gridworld pictures: one glyph atlas each
+constexpr int kFontPx = 13;
 constexpr int kNoteFontPx = 11;
 constexpr int kLeftPx = 62;     // room for y tick labels
 constexpr int kRightPx = 26;    // room for the last x tick label

@@ -94,15 +94,22 @@ std::vector<render::LineChart> learning_curve_charts(const config::GridScenario&
 
 std::map<std::string, std::string> gridworld_figures(const config::GridScenario& s,
                                                      const std::vector<AlgorithmResult>& results) {
+  std::optional<render::Renderer> renderer;
+  return gridworld_figures(s, results, renderer);
+}
+
+std::map<std::string, std::string> gridworld_figures(const config::GridScenario& s,
+                                                     const std::vector<AlgorithmResult>& results,
+                                                     std::optional<render::Renderer>& renderer) {
   std::map<std::string, std::string> files;
   if (results.empty()) return files;
   char header[256];
   std::snprintf(header, sizeof header, "%s: learning curves; dashed lines: convergence epochs",
                 s.name.c_str());
   try {
-    render::Renderer renderer(16, 16);
+    if (!renderer) renderer.emplace(16, 16);
     files[kLearningCurvesFigure] = render::encode_png(
-        render::render_chart_grid(renderer, learning_curve_charts(s, results), 2, kPanelWidthPx, kPanelHeightPx, header));
+        render::render_chart_grid(*renderer, learning_curve_charts(s, results), 2, kPanelWidthPx, kPanelHeightPx, header));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("gridworld figures: ") + e.what() + kFiguresOff);
   }

@@ -10,11 +10,13 @@
 // The bytes depend on the results only: the same scenario and seed give the same PNG.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/gridworld_scenario.h"
 #include "render/line_chart.h"
+#include "render/renderer.h"
 #include "runner/gridworld_experiment.h"
 
 namespace satsim::runner {
@@ -29,5 +31,10 @@ std::vector<render::LineChart> learning_curve_charts(const config::GridScenario&
 // [output] figures = false when off-screen rendering is not available.
 std::map<std::string, std::string> gridworld_figures(const config::GridScenario& s,
                                                      const std::vector<AlgorithmResult>& results);
+
+// The same drawn with `renderer`, created here when empty (shared with the pictures).
+std::map<std::string, std::string> gridworld_figures(const config::GridScenario& s,
+                                                     const std::vector<AlgorithmResult>& results,
+                                                     std::optional<render::Renderer>& renderer);
 
 }  // namespace satsim::runner

@@ -1,6 +1,7 @@
 #include "runner/gridworld_outputs.h"
 
 #include <charconv>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -119,14 +120,15 @@ OutputSet gridworld_outputs(const config::GridScenario& s, const std::vector<Alg
     }
   }
   std::vector<std::string> pictures;
+  std::optional<render::Renderer> renderer;  // one off-screen context for figures and pictures
   if (s.figures) {
-    for (auto& [name, png] : gridworld_figures(s, results)) {
+    for (auto& [name, png] : gridworld_figures(s, results, renderer)) {
       pictures.push_back(name);
       out.add(name, std::move(png));
     }
   }
   if (s.pictures) {
-    for (auto& [name, png] : gridworld_pictures(s, results)) {
+    for (auto& [name, png] : gridworld_pictures(s, results, renderer)) {
       pictures.push_back(name);
       out.add(name, std::move(png));
     }

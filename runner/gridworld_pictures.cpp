@@ -103,11 +103,14 @@ render::Image side_by_side(const std::vector<render::Image>& panels) {
   return out;
 }
 
-constexpr const char* kPicturesOff = "; set [output] pictures = false (--set output.pictures=false) to run without pictures";
+constexpr const char* kPicturesOff =
+    "; set [output] pictures = false and figures = false (--set output.pictures=false --set output.figures=false) "
+    "to run without pictures";
 
-render::Renderer make_renderer(int width_px, int height_px) {
+// Creates the renderer in `into`; failing, says how to run without pictures.
+void make_renderer(std::optional<render::Renderer>& into, int width_px, int height_px) {
   try {
-    return render::Renderer(width_px, height_px);
+    into.emplace(width_px, height_px);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("gridworld pictures need off-screen OpenGL 3.3 (OSMesa, llvmpipe): ") +
                              e.what() + kPicturesOff);
@@ -116,7 +119,10 @@ render::Renderer make_renderer(int width_px, int height_px) {
 
 }  // namespace
 
-void check_picture_renderer() { (void)make_renderer(16, 16); }
+void check_picture_renderer() {
+  std::optional<render::Renderer> probe;
+  make_renderer(probe, 16, 16);
+}
 
 std::uint64_t picture_trial_seed(std::uint64_t root_seed) { return derive_named_seed(root_seed, "picture-trial"); }
 
@@ -198,6 +204,13 @@ bool pictures_fit(const grid::GridMap& map) {
 
 std::map<std::string, std::string> gridworld_pictures(const config::GridScenario& s,
                                                       const std::vector<AlgorithmResult>& results) {
+  std::optional<render::Renderer> renderer;
+  return gridworld_pictures(s, results, renderer);
+}
+
+std::map<std::string, std::string> gridworld_pictures(const config::GridScenario& s,
+                                                      const std::vector<AlgorithmResult>& results,
+                                                      std::optional<render::Renderer>& renderer) {
   std::map<std::string, std::string> files;
   if (std::none_of(results.begin(), results.end(), [](const AlgorithmResult& r) { return !r.tables.empty(); }))
     return files;
@@ -208,7 +221,7 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
   if (!pictures_fit(world.map()))
     throw std::runtime_error("gridworld pictures: the world is too large to draw (" + std::to_string(size.width_px) +
                              " x " + std::to_string(size.height_px) + " px)" + kPicturesOff);
-  render::Renderer renderer = make_renderer(size.width_px, size.height_px);
+  if (!renderer) make_renderer(renderer, size.width_px, size.height_px);
   const std::uint64_t seed = picture_trial_seed(s.seed);
   try {
     for (const AlgorithmResult& r : results) {
@@ -218,11 +231,11 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
       const TrialReplay trial =
           replay_test_trial(r.algorithm, t, s.learner, world, s.experiment.test_step_cap, seed);
       files["pictures/" + name + "_policy.png"] =
-          render::encode_png(render::render_gridworld(renderer, policy_picture(r.algorithm, t, s.learner,
+          render::encode_png(render::render_gridworld(*renderer, policy_picture(r.algorithm, t, s.learner,
                                                                                world.map(), trial), opt));
       std::vector<render::Image> panels;
       for (const render::GridPicture& p : value_pictures(r.algorithm, t, world.map()))
-        panels.push_back(render::render_gridworld(renderer, p, opt));
+        panels.push_back(render::render_gridworld(*renderer, p, opt));
       files["pictures/" + name + "_values.png"] = render::encode_png(side_by_side(panels));
     }
   } catch (const std::runtime_error& e) {

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "learner/learner_params.h"
 #include "learner/tables.h"
 #include "render/gridworld_picture.h"
+#include "render/renderer.h"
 #include "runner/gridworld_experiment.h"
 #include "runner/gridworld_replay.h"
 #include "sim/gridworld/grid_world.h"
@@ -71,5 +73,11 @@ void check_picture_renderer();
 // when off-screen rendering (OSMesa) is not available or fails.
 std::map<std::string, std::string> gridworld_pictures(const config::GridScenario& s,
                                                       const std::vector<AlgorithmResult>& results);
+
+// The same drawn with `renderer`, created here when empty: a run's pictures and figures
+// share one off-screen context (creating one costs about as much as drawing a picture).
+std::map<std::string, std::string> gridworld_pictures(const config::GridScenario& s,
+                                                      const std::vector<AlgorithmResult>& results,
+                                                      std::optional<render::Renderer>& renderer);
 
 }  // namespace satsim::runner
