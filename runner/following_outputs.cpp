@@ -62,7 +62,8 @@ std::string bin_range(const std::array<double, 8>& edges, int bin, int precision
   const double hi = bin == 8 ? 1e300 : edges[static_cast<std::size_t>(bin)];
   if (bin == 0) std::snprintf(buf, sizeof buf, "< %.*f", precision, hi);
   else if (bin == 8) std::snprintf(buf, sizeof buf, ">= %.*f", precision, lo);
-  else std::snprintf(buf, sizeof buf, "[%.*f, %.*f)", precision, lo, precision, hi);  // "-0.30--0.15" misread
+  // "-0.30 to -0.15": "-0.30--0.15" was misread, and a comma would split the CSV field.
+  else std::snprintf(buf, sizeof buf, "%.*f to %.*f", precision, lo, precision, hi);
   return buf;
 }
 

@@ -1,7 +1,5 @@
 #include "runner/gridworld_report.h"
 
-#include <filesystem>
-
 #include "runner/gridworld_figures.h"
 #include "runner/report_text.h"
 #include "runner/wilson_interval.h"
@@ -23,7 +21,7 @@ std::string gridworld_report_md(const config::GridScenario& s, const std::vector
   const int units = s.experiment.learners * worlds;
   std::string md = "# " + s.name + "\n\n";
   md += "Gridworld run, seed " + std::to_string(s.seed) + ": " +
-        (s.random_world ? std::to_string(worlds) + " random worlds" : (s.map_file.empty() ? std::string("an inline map") : "map `" + std::filesystem::path(s.map_file).filename().string() + "`")) +
+        (s.random_world ? std::to_string(worlds) + " random worlds" : std::string("one fixed map (inline in `scenario.toml`)")) +
         ", rc = " + report_number(s.rc) + " (probability the intended move happens), γ = " +
         report_number(s.learner.gamma) + "; " + std::to_string(s.experiment.learners) + " learners per world trained for " +
         std::to_string(s.experiment.epochs) + " learning epochs, a test trial every " +

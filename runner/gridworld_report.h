@@ -1,6 +1,8 @@
 #pragma once
 // report.md of a gridworld run: a page a person reads instead of the CSVs — what ran, the
 // key results with their intervals, and a link to every figure and picture of the run.
+// Its bytes depend on the effective scenario and the results only (not on the map file's
+// path, which a resumed run, reading the map inline from its checkpoint, does not know).
 
 #include <string>
 #include <vector>
