@@ -1,5 +1,7 @@
 #include "runner/gridworld_figures.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -26,12 +28,12 @@ render::ChartSeries curve_series(const AlgorithmResult& r, std::size_t index, Me
     switch (m) {
       case Metric::path_length:
         s.y.push_back(c.path_length_mean);
-        s.lo.push_back(c.path_length_mean - c.path_length_ci95);
+        s.lo.push_back(std::max(0.0, c.path_length_mean - c.path_length_ci95));  // a count is never below 0
         s.hi.push_back(c.path_length_mean + c.path_length_ci95);
         break;
       case Metric::collisions:
         s.y.push_back(c.collisions_mean);
-        s.lo.push_back(c.collisions_mean - c.collisions_ci95);
+        s.lo.push_back(std::max(0.0, c.collisions_mean - c.collisions_ci95));
         s.hi.push_back(c.collisions_mean + c.collisions_ci95);
         break;
       case Metric::reached: {
@@ -63,9 +65,9 @@ std::vector<render::LineChart> learning_curve_charts(const config::GridScenario&
   };
   const Panel panels[4] = {
       {Metric::path_length, "Test-trial path length (a miss counts the step cap)", "path length (steps)",
-       "band: 95 % interval of the mean (Student t, " + n_text + ")"},
+       "band: 95 % interval of the mean (Student t, " + n_text + "), cut at 0"},
       {Metric::collisions, "Collisions per test trial", "collisions (per trial)",
-       "band: 95 % interval of the mean (Student t, " + n_text + ")"},
+       "band: 95 % interval of the mean (Student t, " + n_text + "), cut at 0"},
       {Metric::reached, "Test trials that reached the goal", "reached fraction",
        "band: 95 % Wilson interval of the proportion (" + n_text + ")"},
       {Metric::exploration_set, "Exploration-set size while learning", "actions in the set (mean)",
