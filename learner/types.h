@@ -43,7 +43,7 @@ constexpr ActionId nth_member(ActionMask mask, std::uint32_t k) {
 // Values below this magnitude are stored as exactly 0. Without it, L decays
 // geometrically toward 0 in states that never see a penalty, and a tremble scale
 // decayed as H * 0.999^t reaches subnormals, where every operation is many times
-// slower (see PLATFORM.md). 1e-250 is far above DBL_MIN (2.2e-308), so a flushed-in
+// slower (on x86 a subnormal operand takes a microcode assist). 1e-250 is far above DBL_MIN (2.2e-308), so a flushed-in
 // value times alpha, gamma or a probability is still a normal number, and far below
 // any value with meaning for rewards of magnitude ~1.
 inline constexpr double kFlushToZeroBelow = 1e-250;
