@@ -43,9 +43,9 @@ constexpr ActionId nth_member(ActionMask mask, std::uint32_t k) {
 // Values below this magnitude are stored as exactly 0. Without it, L decays
 // geometrically toward 0 in states that never see a penalty, and a tremble scale
 // decayed as H * 0.999^t reaches subnormals, where every operation is many times
-// slower (on x86 a subnormal operand takes a microcode assist). 1e-250 is far above DBL_MIN (2.2e-308), so a flushed-in
-// value times alpha, gamma or a probability is still a normal number, and far below
-// any value with meaning for rewards of magnitude ~1.
+// slower (on x86 a subnormal operand takes a microcode assist). 1e-250 is far above
+// DBL_MIN (2.2e-308), so a flushed-in value times alpha, gamma or a probability is
+// still a normal number, and far below any value with meaning for rewards of magnitude ~1.
 inline constexpr double kFlushToZeroBelow = 1e-250;
 
 constexpr double flush_tiny(double v) { return (v < kFlushToZeroBelow && v > -kFlushToZeroBelow) ? 0.0 : v; }
