@@ -30,13 +30,14 @@ std::string gridworld_report_md(const config::GridScenario& s, const std::vector
   md += "## Results\n\n";
   md += "Steady state: the mean of the last " + std::to_string(s.experiment.steady_points) +
         " test points of the curve pooled over all " + std::to_string(units) +
-        " learners. Last test point: the mean with its 95 % interval (Student t over learners; Wilson for the "
-        "reached fraction).\n\n";
+        " learners, with the 95 % interval of that mean across learners (Student t; each learner's own steady "
+        "state is one sample). Last test point: the mean with its 95 % interval (Student t over learners; Wilson "
+        "for the reached fraction).\n\n";
   md += "| algorithm | steady path length (steps) | steady collisions | steady reached | convergence epoch | "
         "last test: path length | last test: collisions | last test: reached |\n|---|---|---|---|---|---|---|---|\n";
   for (const AlgorithmResult& r : results) {
-    md += "| " + std::string(learner::algorithm_name(r.algorithm)) + " | " + report_number(r.steady_path_length) +
-          " | " + report_number(r.steady_collisions) + " | " + percent(r.steady_reached_fraction) + " | ";
+    md += "| " + std::string(learner::algorithm_name(r.algorithm)) + " | " + interval(r.steady_path_length, r.steady_path_length_ci95) +
+          " | " + interval(r.steady_collisions, r.steady_collisions_ci95) + " | " + percent(r.steady_reached_fraction) + " | ";
     md += r.worlds_converged > 0 ? report_number(r.convergence_epoch_mean) + " (" + std::to_string(r.worlds_converged) +
                                        " of " + std::to_string(worlds) + " worlds)"
                                  : std::string("never");
