@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 
 #include "render/line_chart.h"
 #include "render/png_io.h"
@@ -86,6 +87,17 @@ std::map<std::string, std::string> sweep_figures(const std::string& sweep_name, 
                                                      "Sweep " + sweep_name + ": metrics against " + spec.axes[a]));
   }
   return files;
+}
+
+void add_sweep_figures(const std::string& sweep_name, const SweepFigureSpec& spec, const std::vector<SweepUnit>& units,
+                       std::map<std::string, std::string>& figures, std::string& report_md) {
+  std::string error;
+  try {
+    figures = sweep_figures(sweep_name, spec, units);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  report_md += sweep_figures_md(figures, error);
 }
 
 std::string sweep_figures_md(const std::map<std::string, std::string>& figures, const std::string& error) {

@@ -60,4 +60,9 @@ std::map<std::string, std::string> sweep_figures(const std::string& sweep_name, 
 // none (`error` non-empty: rendering failed).
 std::string sweep_figures_md(const std::map<std::string, std::string>& figures, const std::string& error);
 
+// Draws the figures into `figures` and appends their section to `report_md`. Without
+// off-screen rendering there are none and the section says why: the tables still stand.
+void add_sweep_figures(const std::string& sweep_name, const SweepFigureSpec& spec, const std::vector<SweepUnit>& units,
+                       std::map<std::string, std::string>& figures, std::string& report_md);
+
 }  // namespace satsim::runner

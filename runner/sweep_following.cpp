@@ -346,13 +346,7 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
     units.push_back(std::move(u));
   }
   SweepTables out{csv, md, {}};
-  std::string error;
-  try {
-    out.figures = sweep_figures(plan.name, spec, units);
-  } catch (const std::runtime_error& e) {  // no off-screen rendering: the tables still stand
-    error = e.what();
-  }
-  out.report_md += sweep_figures_md(out.figures, error);
+  add_sweep_figures(plan.name, spec, units, out.figures, out.report_md);
   return out;
 }
 

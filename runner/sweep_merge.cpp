@@ -232,13 +232,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
         units.push_back({config_cells[ck], configs[key].label,
                          {u.path, u.collisions, u.convergence < 0 ? std::nan("") : u.convergence}});
   SweepTables out{csv, md, {}};
-  std::string error;
-  try {
-    out.figures = sweep_figures(plan.name, spec, units);
-  } catch (const std::runtime_error& e) {  // no off-screen rendering: the tables still stand
-    error = e.what();
-  }
-  out.report_md += sweep_figures_md(out.figures, error);
+  add_sweep_figures(plan.name, spec, units, out.figures, out.report_md);
   return out;
 }
 

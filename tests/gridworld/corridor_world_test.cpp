@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "sim/gridworld/reachability.h"
+
 namespace satsim::grid {
 namespace {
 
@@ -16,8 +18,8 @@ std::string why_not(const CorridorWorldSpec& spec) {
   return "built";
 }
 
-// Can the goal be reached from the start with every corridor cell walled up? It must
-// not: the wall has to seal, whatever its jag.
+// Can the goal be reached from the start with every corridor row walled up (all but the
+// border cells)? It must not: the wall has to seal, whatever its jag.
 bool goal_reachable_without_corridors(GridMap m, const CorridorWorldSpec& s) {
   for (int p : s.corridor_positions)
     for (int k = 0; k < s.corridor_width_cells; ++k)
@@ -26,24 +28,7 @@ bool goal_reachable_without_corridors(GridMap m, const CorridorWorldSpec& s) {
         const int x = s.horizontal ? along : across, y = s.horizontal ? across : along;
         m.cells[m.index(x, y)] = Cell::Obstacle;
       }
-  std::vector<char> seen(m.num_cells(), 0);
-  std::vector<std::uint32_t> stack{m.start};
-  seen[m.start] = 1;
-  while (!stack.empty()) {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    if (c == m.goal) return true;
-    const int x = m.x_of(c), y = m.y_of(c);
-    const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
-    for (int d = 0; d < 4; ++d) {
-      if (!m.contains(nx[d], ny[d])) continue;
-      const std::uint32_t n = m.index(nx[d], ny[d]);
-      if (seen[n] || m.cells[n] == Cell::Obstacle) continue;
-      seen[n] = 1;
-      stack.push_back(n);
-    }
-  }
-  return false;
+  return shortest_path_length(m) >= 0;
 }
 
 TEST(CorridorWorld, AStraightWallIsCentredWithItsCorridorsWhereAsked) {
