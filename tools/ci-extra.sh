@@ -24,7 +24,7 @@ sanitized_tests() {
   # not ours, so LeakSanitizer is told to ignore allocations made inside those libraries.
   printf 'leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\nleak:libglapi\n' > build-asan/lsan.supp
   # halt_on_error: a UB report fails the test that triggered it.
-  LSAN_OPTIONS="suppressions=$PWD/build-asan/lsan.supp" ASAN_OPTIONS=detect_leaks=1 \
+  LSAN_OPTIONS="suppressions=$PWD/build-asan/lsan.supp:print_suppressions=0" ASAN_OPTIONS=detect_leaks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^regression'
 }
