@@ -129,17 +129,17 @@ std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_d
   for (const auto& row : read_csv_rows(algorithms, kSweepAlgorithmsColumns.size())) {
     AlgorithmResult r;
     r.algorithm = csv_algorithm(row, 0, algorithms);
-    r.steady_path_length = csv_cell<double>(row, 1, algorithms, "steady_path_length");
-    r.steady_collisions = csv_cell<double>(row, 2, algorithms, "steady_collisions");
-    r.steady_reached_fraction = csv_cell<double>(row, 3, algorithms, "steady_reached_fraction");
-    r.convergence_epoch_mean = csv_cell<double>(row, 4, algorithms, "convergence_epoch_mean");
-    r.worlds_converged = csv_cell<int>(row, 5, algorithms, "worlds_converged");
-    r.env_steps = csv_cell<std::uint64_t>(row, 7, algorithms, "env_steps");
-    r.capped_epochs = csv_cell<std::uint64_t>(row, 8, algorithms, "capped_epochs");
-    r.test_trials = csv_cell<std::uint64_t>(row, 9, algorithms, "test_trials");
-    r.capped_test_trials = csv_cell<std::uint64_t>(row, 10, algorithms, "capped_test_trials");
-    r.steady_path_length_ci95 = csv_cell<double>(row, 11, algorithms, "steady_path_length_ci95");
-    r.steady_collisions_ci95 = csv_cell<double>(row, 12, algorithms, "steady_collisions_ci95");
+    r.steady_path_length = csv_cell<double>(row, 1, algorithms, kSweepAlgorithmsColumns[1]);
+    r.steady_collisions = csv_cell<double>(row, 2, algorithms, kSweepAlgorithmsColumns[2]);
+    r.steady_reached_fraction = csv_cell<double>(row, 3, algorithms, kSweepAlgorithmsColumns[3]);
+    r.convergence_epoch_mean = csv_cell<double>(row, 4, algorithms, kSweepAlgorithmsColumns[4]);
+    r.worlds_converged = csv_cell<int>(row, 5, algorithms, kSweepAlgorithmsColumns[5]);
+    r.env_steps = csv_cell<std::uint64_t>(row, 7, algorithms, kSweepAlgorithmsColumns[7]);
+    r.capped_epochs = csv_cell<std::uint64_t>(row, 8, algorithms, kSweepAlgorithmsColumns[8]);
+    r.test_trials = csv_cell<std::uint64_t>(row, 9, algorithms, kSweepAlgorithmsColumns[9]);
+    r.capped_test_trials = csv_cell<std::uint64_t>(row, 10, algorithms, kSweepAlgorithmsColumns[10]);
+    r.steady_path_length_ci95 = csv_cell<double>(row, 11, algorithms, kSweepAlgorithmsColumns[11]);
+    r.steady_collisions_ci95 = csv_cell<double>(row, 12, algorithms, kSweepAlgorithmsColumns[12]);
     out.push_back(std::move(r));
   }
   const auto worlds = run_dir / "sweep_worlds.csv";
