@@ -74,7 +74,7 @@ int bench_paper_command(const BenchPaperOptions& options);
 
 struct SweepOptions {
   std::string file;              // sweep file (docs/SWEEPS.md)
-  std::string out_dir;           // default: out/<sweep file stem>
+  std::string out_dir;           // default: runner::default_out_dir(file)
   int threads = 0;               // 0 = all cores; results do not depend on it
   std::string shard;             // "I/N": only runs with index % N == I; empty = all
   std::string emit;              // "slurm" or "parallel": print a script instead of running

@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
   SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a sweep file's grid of runs (resumable, shardable)");
   sweep_cmd->add_option("file", sweep.file, "Sweep file (TOML, docs/SWEEPS.md)")->required();
-  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder (default: out/<sweep name>); with --emit: write the script there")
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder (default: out/<path below scenarios/ without .toml>, as for run); with --emit: write the script there")
       ->check(kNonEmpty);
   sweep_cmd->add_option("--threads", sweep.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024))->check(kDecimal);

@@ -16,6 +16,7 @@
 #include "core/input_error.h"
 #include "runner/merge_hint.h"
 #include "runner/output_set.h"
+#include "runner/run_folder.h"
 #include "runner/sweep_emit.h"
 #include "runner/sweep_execution.h"
 #include "runner/sweep_file.h"
@@ -40,8 +41,7 @@ int emit(const SweepOptions& o, const runner::SweepSpec& spec, const runner::Swe
   runner::EmitOptions e;
   e.satsim = self_executable();
   e.sweep_file = absolute_text(o.file);
-  e.out_dir = absolute_text(o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
-                                         : std::filesystem::path(o.out_dir));
+  e.out_dir = absolute_text(o.out_dir.empty() ? runner::default_out_dir(o.file) : std::filesystem::path(o.out_dir));
   e.job_name = job_name(spec.name);
   e.shards = o.shards;
   e.partition = o.partition;
@@ -110,9 +110,7 @@ int sweep_command(const SweepOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
-  const std::filesystem::path out =
-      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
-                        : std::filesystem::path(o.out_dir);
+  const std::filesystem::path out = o.out_dir.empty() ? runner::default_out_dir(o.file) : std::filesystem::path(o.out_dir);
   try {
     // Before any work, as `run` does: a folder that cannot take the runs would be found late.
     if (o.emit.empty() || !o.out_dir.empty()) runner::check_output_folder(out, "--out");

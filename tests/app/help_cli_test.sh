@@ -55,6 +55,11 @@ hint=$(sed -n 's/^when every shard is done: //p' "$work/shard1.out")
 "$satsim" ${hint#satsim } >/dev/null || fail "the hinted merge failed"
 [ -f "$work/tiny_0/report.md" ] || fail "the hinted merge wrote no report"
 
+# A sweep's default folder is its path below scenarios/, as a run's is: two sweeps of the
+# same stem in different folders cannot mix (the emitted script names it, made absolute).
+(cd "$work" && "$satsim" sweep "$src/scenarios/sweeps/tiny.toml" --emit parallel >"$work/emit.sh") || fail "emit"
+grep -q -- "--out $work/out/sweeps/tiny " "$work/emit.sh" || fail "default sweep folder: $(grep -m1 -- --out "$work/emit.sh")"
+
 # Completion and the manual page come from the same definition; docs/satsim.1 is current.
 "$satsim" completion bash >"$work/satsim.bash" || fail "completion"
 bash -n "$work/satsim.bash" || fail "the completion script is not bash"
