@@ -93,6 +93,7 @@ GridMemoryEstimate estimate_grid_memory(const GridScenario& s) {
                                                        : 0;
   m.tables = (kept + 1) * cells * 64;
   m.worlds = worlds * cells * 40;
+  m.learning_epochs = algorithms * m.learners * s.experiment.epochs;
   return m;
 }
 
@@ -135,25 +136,34 @@ void check_grid_resources(const GridScenario& s, Section& root) {
     }
   }
   const GridMemoryEstimate m = estimate_grid_memory(s);
-  if (m.total() <= kMemoryBudgetBytes) return;
-  const std::string head = "the run would need about " + bytes_text(m.total()) + " of memory";
-  const double largest = std::max({m.traces, m.curves, m.tables, m.worlds});
-  if (largest == m.traces || largest == m.curves) {
-    fail_at_first(root, {{"experiment", "test_every"}, {"experiment", "epochs"}, {"experiment", "learners"},
-                         {"world.random", "worlds"}},
-                  head + " for its test traces (" + count_text(m.test_points) +
-                      " test points (experiment.epochs / experiment.test_every) x " + count_text(m.learners) +
-                      " learners (worlds x experiment.learners) x (" + std::to_string(s.algorithms.size()) +
-                      " algorithm" + (s.algorithms.size() == 1 ? "" : "s") + " + 2 copies) x 32 bytes); " +
-                      budget_text());
+  if (m.total() > kMemoryBudgetBytes) {
+    const std::string head = "the run would need about " + bytes_text(m.total()) + " of memory";
+    const double largest = std::max({m.traces, m.curves, m.tables, m.worlds});
+    if (largest == m.traces || largest == m.curves) {
+      fail_at_first(root, {{"experiment", "test_every"}, {"experiment", "epochs"}, {"experiment", "learners"},
+                           {"world.random", "worlds"}},
+                    head + " for its test traces (" + count_text(m.test_points) +
+                        " test points (experiment.epochs / experiment.test_every) x " + count_text(m.learners) +
+                        " learners (worlds x experiment.learners) x (" + std::to_string(s.algorithms.size()) +
+                        " algorithm" + (s.algorithms.size() == 1 ? "" : "s") + " + 2 copies) x 32 bytes); " +
+                        budget_text());
+    }
+    if (largest == m.tables)
+      fail_at_first(root, {{"output", "tables"}, {"experiment", "learners"}},
+                    head + " for the learners' tables kept by output.tables (" + bytes_text(m.tables) + "); " +
+                        budget_text());
+    fail_at_first(root, {{"world.random", "worlds"}, {"world.random", "width"}, {"world.random", "height"}},
+                  head + " for its worlds (world.random.worlds x width x height x 40 bytes = " +
+                      bytes_text(m.worlds) + "); " + budget_text());
   }
-  if (largest == m.tables)
-    fail_at_first(root, {{"output", "tables"}, {"experiment", "learners"}},
-                  head + " for the learners' tables kept by output.tables (" + bytes_text(m.tables) + "); " +
-                      budget_text());
-  fail_at_first(root, {{"world.random", "worlds"}, {"world.random", "width"}, {"world.random", "height"}},
-                head + " for its worlds (world.random.worlds x width x height x 40 bytes = " +
-                    bytes_text(m.worlds) + "); " + budget_text());
+  if (m.learning_epochs > kMaxLearningEpochs)
+    fail_at_first(root, {{"experiment", "epochs"}, {"experiment", "learners"}, {"world.random", "worlds"},
+                         {"learner", "algorithms"}},
+                  "the run would take " + count_text(m.learning_epochs) + " learning epochs (" +
+                      std::to_string(s.algorithms.size()) + " algorithm" + (s.algorithms.size() == 1 ? "" : "s") +
+                      " x " + count_text(m.learners) + " learners (worlds x experiment.learners) x " +
+                      count_text(s.experiment.epochs) + " epochs), each at least one step; at most " +
+                      count_text(kMaxLearningEpochs) + " (scenarios/README.md, \"Resource limits\")");
 }
 
 void check_following_resources(const FollowingScenario& s, Section& root) {

@@ -26,6 +26,12 @@ inline constexpr double kMaxSimulatedSteps = 1e11;
 // otherwise take forever to lay out.
 inline constexpr double kMaxLeadKnots = 1e7;
 
+// The most learning epochs a gridworld run may take over all its learners: 10^11 (our
+// choice; an epoch is at least one step, so at the learners' ~3 x 10^7 steps a second this
+// is at least an hour on one core, and with the tens of steps a real epoch takes, days; a
+// run at the paper's scale, three algorithms x 1000 learners x 20 000 epochs, is 6 x 10^7).
+inline constexpr double kMaxLearningEpochs = 1e11;
+
 // The most pictures a car-following run's [render] may draw: 10 000 periodic snapshots over
 // the rendered segments (our choice; `satsim render` has the same bound). Snapshot heights
 // are within width / 20 .. 3 x width, so a filmstrip of 320 px thumbnails fits 8192 px.
@@ -45,6 +51,7 @@ struct GridMemoryEstimate {
   double curves = 0;       // algorithms x (worlds + 1) x test points x 256 bytes (curve rows and their CSV)
   double tables = 0;       // kept tables (output.tables) and the one in training: 64 bytes a cell each
   double worlds = 0;       // worlds x cells x 40 bytes (the map and its transition table)
+  double learning_epochs = 0;  // algorithms x learners x experiment.epochs: work, not memory
   double total() const { return traces + curves + tables + worlds; }
 };
 GridMemoryEstimate estimate_grid_memory(const GridScenario& s);

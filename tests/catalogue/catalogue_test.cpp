@@ -164,6 +164,10 @@ std::vector<CommandCase> command_cases() {
        "its test traces (100000000 test points (experiment.epochs / experiment.test_every) x 100 learners "
        "(worlds x experiment.learners) x (1 algorithm + 2 copies) x 32 bytes); satsim runs at most 16.0 GiB (our "
        "choice)"},
+      {"run resources_learning_epochs.toml --out {T}/out",
+       "resources_learning_epochs.toml:7:10: experiment.epochs: the run would take 1e+12 learning epochs (1 "
+       "algorithm x 10000 learners (worlds x experiment.learners) x 100000000 epochs), each at least one step; at "
+       "most 1e+11 (scenarios/README.md, \"Resource limits\")"},
       // Each sweep axis is capped, and so is the product of the axes and the seeds.
       {"sweep sweeps/too_many_runs.toml --out {T}/out",
        "sweeps/too_many_runs.toml:6:19: axes: the sweep has 1000009991000 runs (99991 world.rc x 10001 "

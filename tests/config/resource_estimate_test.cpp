@@ -45,6 +45,7 @@ test_every = 10
   EXPECT_EQ(m.tables, 3 * 100 * 64);              // learner 0 of each algorithm + one in training
   EXPECT_EQ(m.worlds, 3 * 100 * 40);
   EXPECT_EQ(m.total(), 34560 + 20480 + 19200 + 12000);
+  EXPECT_EQ(m.learning_epochs, 2 * 15 * 100);  // work, not counted in the memory total
 }
 
 TEST(FollowingEstimate, CountsStepsAndLogRowsByHand) {
@@ -95,6 +96,29 @@ map = "../maps/figure1.txt"
 epochs = 100000000
 test_every = 1000
 )"), "(loaded)");
+}
+
+TEST(ResourceCheck, RefusesLearningEpochsBeyondTheWorkBoundWhateverTheMemory) {
+  // 2000 learners x 10^8 epochs = 2 x 10^11 > 10^11, with only 100 test points kept (a few MiB).
+  const std::string run = R"(mode = "gridworld"
+[world]
+map = "../maps/figure1.txt"
+[learner]
+algorithms = ["greedy"]
+[experiment]
+epochs = 100000000
+learners = LEARNERS
+test_every = 1000000
+)";
+  const auto with = [&](const char* learners) {
+    std::string t = run;
+    return error_of(t.replace(t.find("LEARNERS"), 8, learners));
+  };
+  EXPECT_EQ(with("2000"),
+            "s.toml:7:10: experiment.epochs: the run would take 2e+11 learning epochs (1 algorithm x 2000 learners "
+            "(worlds x experiment.learners) x 100000000 epochs), each at least one step; at most 1e+11 "
+            "(scenarios/README.md, \"Resource limits\")");
+  EXPECT_EQ(with("1000"), "(loaded)");  // exactly 10^11: the bound is inclusive
 }
 
 TEST(ResourceCheck, RefusesAWorldTooLargeToDrawUnlessPicturesAreOff) {
