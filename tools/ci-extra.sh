@@ -2,13 +2,14 @@
 # CI stages after tools/test.sh (.ci/run calls both):
 #   1. a second build with AddressSanitizer + UBSan (SATSIM_SANITIZE) running the unit
 #      tests and the bad-input catalogue (the regression runs are left to the Release build);
-#   2. the libFuzzer targets (fuzz/), SATSIM_FUZZ_SECONDS each (default 50), as many at a time as
-#      there are cores, via tools/fuzz.sh: nine targets on 2 cores run in about 4 minutes.
+#   2. the libFuzzer targets (fuzz/), SATSIM_FUZZ_RUNS executions each (default 10^6), as many
+#      at a time as there are cores, via tools/fuzz.sh: nine targets on 2 cores took 14.6
+#      minutes beside two builds (README.md, "Fuzzing").
 # Each stage prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
-fuzz_seconds="${SATSIM_FUZZ_SECONDS:-50}"
+fuzz_runs="${SATSIM_FUZZ_RUNS:-1000000}"
 
 stage() {
   local name="$1"; shift
@@ -30,4 +31,4 @@ sanitized_tests() {
 }
 
 stage "asan+ubsan build and unit tests" sanitized_tests
-stage "fuzzers (${fuzz_seconds} s each)" tools/fuzz.sh "$fuzz_seconds"
+stage "fuzzers (${fuzz_runs} executions each)" tools/fuzz.sh "$fuzz_runs"

@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in fuzz/ with clang (ASan + UBSan) in build-fuzz/ and runs
-# each for N seconds (default 50), as many at once as there are cores, seeded from the
-# corpora kept in fuzz/corpus/<target>/ and from scenarios/, maps, logs and traces of the
-# repository. Exits non-zero on the first crash, hang, leak or UB report; the input that
-# caused it is left in build-fuzz/artifacts/. Prints the executions each target reached.
-#   usage: tools/fuzz.sh [seconds]
+# each for RUNS executions (default 10^6), as many at once as there are cores, seeded from
+# the corpora kept in fuzz/corpus/<target>/ and from scenarios/, maps, logs and traces of the
+# repository. MAX_SECONDS (default 900) bounds each target's time, so a slow machine cannot
+# stall CI; a target that stops at the bound short of RUNS fails the stage (its count is
+# printed), since the aim is RUNS executions per target. Exits non-zero on any crash, hang,
+# leak or UB report; the input that caused it is left in build-fuzz/artifacts/. Prints the
+# executions and seconds each target took.
+#   usage: tools/fuzz.sh [runs] [max_seconds]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-50}"
+runs="${1:-1000000}"
+max_seconds="${2:-900}"
 build="${SATSIM_FUZZ_BUILD:-build-fuzz}"
 jobs="${SATSIM_FUZZ_JOBS:-$(nproc)}"  # fuzzers running at once
-targets=(scenario_fuzz map_fuzz override_fuzz step_log_fuzz trace_fuzz table_fuzz sweep_fuzz checkpoint_fuzz
-  merge_csv_fuzz)
+# Slowest first (executions per second measured under ASan), so that the last to start are
+# the quick ones and the cores finish together.
+targets=(override_fuzz sweep_fuzz scenario_fuzz table_fuzz step_log_fuzz merge_csv_fuzz checkpoint_fuzz map_fuzz
+  trace_fuzz)
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_FUZZ=ON \
   -DSATSIM_BUILD_TESTS=OFF -DSATSIM_BUILD_BENCH=OFF >/dev/null
@@ -46,15 +52,16 @@ run_one() {
   local target="$1" log="$build/$1.log"
   # -timeout: one input taking 10 s is a hang; -rss_limit_mb: 2 GB is a runaway allocation.
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$build/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$(max_len "$target")" \
+    "$build/fuzz/$target" -runs="$runs" -max_total_time="$max_seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$(max_len "$target")" \
     -dict="fuzz/${target%_fuzz}.dict" -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
     "$build/corpus/$target" >"$log" 2>&1
 }
 
-echo "== ${#targets[@]} targets, ${seconds} s each, ${jobs} at a time"
+echo "== ${#targets[@]} targets, ${runs} executions each (at most ${max_seconds} s), ${jobs} at a time"
 for target in "${targets[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
-  ( status=0; run_one "$target" || status=$?; echo "$status" >"$build/$target.rc" ) &
+  ( start=$SECONDS; status=0; run_one "$target" || status=$?; echo "$status" >"$build/$target.rc"
+    echo $((SECONDS - start)) >"$build/$target.seconds" ) &
 done
 wait
 status=0
@@ -67,6 +74,11 @@ for target in "${targets[@]}"; do
   fi
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   corpus=$(ls "$build/corpus/$target" | wc -l)
-  echo "$target: $execs executions, corpus $corpus inputs"
+  echo "$target: $execs executions in $(cat "$build/$target.seconds") s, corpus $corpus inputs"
+  # libFuzzer counts the seed corpus's first pass too, so -runs is reached exactly or not at all.
+  if [ "$execs" = "?" ] || [ "$execs" -lt "$runs" ]; then
+    echo "$target: stopped at the ${max_seconds} s bound short of ${runs} executions"
+    status=1
+  fi
 done
 exit "$status"
