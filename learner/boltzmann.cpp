@@ -14,7 +14,11 @@ struct GreedySplit {
   std::uint32_t m = 0;    // |greedy|
 };
 
-GreedySplit split_greedy(std::span<const double> values) {
+// The helpers below take a span of static extent where the caller knows the row length
+// (the gridworld's 4 actions), so their loops have a known trip count and unroll; the
+// arithmetic and its order are the same for either extent, so the results are too.
+template <std::size_t Extent>
+GreedySplit split_greedy(std::span<const double, Extent> values) {
   GreedySplit g;
   g.v_max = values[0];
   for (double v : values) g.v_max = std::max(g.v_max, v);
@@ -51,7 +55,8 @@ struct BetaSolution {
   ActionValues weights{};
 };
 
-BetaSolution solve_beta(std::span<const double> values, const GreedySplit& g, double p) {
+template <std::size_t Extent>
+BetaSolution solve_beta(std::span<const double, Extent> values, const GreedySplit& g, double p) {
   BetaSolution out;
   const std::size_t n = values.size();
   if (p >= 1.0) {
@@ -130,7 +135,10 @@ ActionId sample_boltzmann(std::span<const double> values, double temperature, Rn
   return pick_weighted(w, values.size(), u * sum);
 }
 
-ActionId sample_greedy_softmax(std::span<const double> values, double greedy_probability, Rng& rng) {
+namespace {
+
+template <std::size_t Extent>
+ActionId sample_greedy_softmax_of(std::span<const double, Extent> values, double greedy_probability, Rng& rng) {
   const double u = rng.uniform01();
   const GreedySplit g = split_greedy(values);
   const std::size_t n = values.size();
@@ -141,7 +149,15 @@ ActionId sample_greedy_softmax(std::span<const double> values, double greedy_pro
   const BetaSolution solution = solve_beta(values, g, p);
   double sum = 0.0;
   for (std::size_t a = 0; a < n; ++a) sum += solution.weights[a];
-  return pick_weighted(solution.weights, n, (u - p) / (1.0 - p) * sum);
+  return pick_weighted(solution.weights, values.size(), (u - p) / (1.0 - p) * sum);
+}
+
+}  // namespace
+
+ActionId sample_greedy_softmax(std::span<const double> values, double greedy_probability, Rng& rng) {
+  if (values.size() == 4)  // the gridworld's row: a third of the step was loop control
+    return sample_greedy_softmax_of(std::span<const double, 4>(values.data(), 4), greedy_probability, rng);
+  return sample_greedy_softmax_of(values, greedy_probability, rng);
 }
 
 std::uint32_t count_at_least(const ActionValues& probabilities, std::uint32_t num_actions, double threshold) {
