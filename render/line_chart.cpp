@@ -6,16 +6,17 @@
 #include <stdexcept>
 
 #include "render/axis_ticks.h"
+#include "render/chart_ink.h"
 
 namespace satsim::render {
 namespace {
 
-constexpr Rgba8 kBackground{255, 255, 255};
-constexpr Rgba8 kPlotArea{255, 255, 255};
-constexpr Rgba8 kAxis{60, 60, 60};
+constexpr Rgba8 kBackground = ink::kPaper;
+constexpr Rgba8 kPlotArea = ink::kPaper;
+constexpr Rgba8 kAxis = ink::kAxis;
 constexpr Rgba8 kGrid{228, 228, 228};
-constexpr Rgba8 kLabel{30, 30, 30};
-constexpr Rgba8 kNote{90, 90, 90};
+constexpr Rgba8 kLabel = ink::kLabel;
+constexpr Rgba8 kNote = ink::kNote;
 constexpr int kTitleFontPx = 15;  // sizes shared with the gridworld pictures: one glyph atlas each
 constexpr int kFontPx = 13;
 constexpr int kNoteFontPx = 11;

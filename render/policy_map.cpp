@@ -6,13 +6,15 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "render/chart_ink.h"
+
 namespace satsim::render {
 namespace {
 
-constexpr Rgba8 kBackground{255, 255, 255};
-constexpr Rgba8 kLabel{30, 30, 30};
-constexpr Rgba8 kNote{90, 90, 90};
-constexpr Rgba8 kCellLine{255, 255, 255};
+constexpr Rgba8 kBackground = ink::kPaper;
+constexpr Rgba8 kLabel = ink::kLabel;
+constexpr Rgba8 kNote = ink::kNote;
+constexpr Rgba8 kCellLine = ink::kPaper;  // cells parted by the page showing through
 constexpr Rgba8 kCross{120, 120, 120};
 constexpr int kCellPx = 46;
 constexpr int kSmallCellPx = 17;

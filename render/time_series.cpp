@@ -7,15 +7,16 @@
 #include <string>
 
 #include "render/axis_ticks.h"
+#include "render/chart_ink.h"
 
 namespace satsim::render {
 namespace {
 
 constexpr Rgba8 kBackground{250, 250, 250};
-constexpr Rgba8 kPlotArea{255, 255, 255};
-constexpr Rgba8 kAxis{60, 60, 60};
+constexpr Rgba8 kPlotArea = ink::kPaper;
+constexpr Rgba8 kAxis = ink::kAxis;
 constexpr Rgba8 kGrid{225, 225, 225};
-constexpr Rgba8 kLabel{30, 30, 30};
+constexpr Rgba8 kLabel = ink::kLabel;
 constexpr Rgba8 kThreshold{215, 30, 30};
 constexpr Rgba8 kEyesOffShade{255, 215, 120, 110};
 constexpr Rgba8 kCollision{150, 0, 140};
