@@ -126,6 +126,20 @@ TEST(GridWorld, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
   EXPECT_LT(optimal_policy_steps_to_goal(open, 0.6, 0.9, 3000), 100.0);
 }
 
+TEST(OptimalPolicy, StepsToGoalInAOneRowCorridorByHand) {
+  // S M G in one row: East is best everywhere. A step goes East with probability rc and
+  // each other direction with (1 - rc) / 3: North and South hit a wall and stay, West stays
+  // at S but slips M back to S. So E_S = 1 + rc E_M + (1 - rc) E_S and
+  // E_M = 1 + (1 - rc) / 3 E_S + 2 (1 - rc) / 3 E_M: at rc = 1, E_S = 2; at rc = 0.6,
+  // E_S = 5/3 + E_M and E_M = 55/27, so E_S = 100/27 = 3.7037 (the cap of 3000 sweeps
+  // leaves a vanishing tail).
+  const GridMap row = parse_map("S.G\n", "row");
+  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 1.0, 0.9, 3000), 2.0, 1e-12);
+  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 0.6, 0.9, 3000), 100.0 / 27.0, 1e-9);
+  // With a cap of one sweep the answer is E[min(steps, 1)] = 1: a lower bound.
+  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 0.6, 0.9, 1), 1.0, 1e-12);
+}
+
 TEST(GridWorld, SlipFrequenciesMatchRcByChiSquare) {
   // rc = 0.6: the intended direction 60 %, each other 13.3 % (Section 4.1).
   const GridWorld w(small_map(), 0.6);
