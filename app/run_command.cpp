@@ -123,7 +123,7 @@ void run_following(const config::FollowingScenario& s, const RunOptions& options
                 "states\n",
                 r.training->metrics.duration_s, static_cast<unsigned long long>(r.training->decisions),
                 static_cast<unsigned long long>(r.training->metrics.collisions),
-                static_cast<std::size_t>(std::count_if(r.policy.begin(), r.policy.end(), [](int a) { return a != 0; })));
+                static_cast<std::size_t>(r.policy.states_not_choosing(runner::kNoForce)));
   if (!r.subjects.empty()) {
     double hd = 0, pd = 0, hn = 0, pn = 0;
     int better = 0;

@@ -33,16 +33,9 @@
 
 namespace satsim::config {
 
-// Which lead-speed profile each segment uses. Random braking is redrawn per segment from
-// the segment's seed; the other kinds are the same in every segment.
-struct LeadSpec {
-  enum class Kind { Constant, RandomBraking, Sinusoid, StopAndGo, Schedule };
-  Kind kind = Kind::RandomBraking;
-  double constant_speed_mps = 25.0;
-  car::RandomBrakingParams random_braking;
-  car::SinusoidParams sinusoid;
-  car::StopAndGoParams stop_and_go;
-  std::vector<car::SpeedKnot> schedule;  // Kind::Schedule (inline, or read from a trace file)
+// Which lead-speed profile each segment uses (sim/car/lead_profile.h: random braking is
+// redrawn per segment from the segment's seed) and how the lead's controller tracks it.
+struct LeadSpec : car::LeadProfileSpec {
   car::LeadControllerParams controller;
 };
 

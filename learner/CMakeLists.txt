@@ -5,6 +5,7 @@ add_library(satsim_learner STATIC
   any_learner.cpp
   boltzmann.cpp
   learner_params.cpp
+  policy.cpp
   normalized_softmax_learner.cpp
   q_learner.cpp
   satisficing_learner.cpp

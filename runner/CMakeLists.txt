@@ -1,6 +1,6 @@
 # runner: where learner/ meets sim/ — experiments, their statistics and their output files.
 add_library(satsim_runner STATIC statistics.cpp output_set.cpp gridworld_experiment.cpp gridworld_outputs.cpp
-  wilcoxon.cpp following_metrics.cpp following_segment.cpp following_training.cpp following_experiment.cpp
+  wilcoxon.cpp following_metrics.cpp following_env.cpp following_recorder.cpp following_training.cpp following_experiment.cpp
   following_outputs.cpp)
 # Checkpoints of interrupted runs and --resume (runner/checkpoint_file.h).
 target_sources(satsim_runner PRIVATE checkpoint_file.cpp gridworld_checkpoint.cpp learner_board.cpp

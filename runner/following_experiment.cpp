@@ -5,53 +5,37 @@
 #include <mutex>
 #include <thread>
 
-#include "learner/satisficing_sets.h"
 #include "core/stop_request.h"
 #include "runner/first_failure.h"
 #include "runner/following_checkpoint.h"
-#include "runner/following_segment.h"
+#include "runner/following_env.h"
+#include "runner/following_recorder.h"
 #include "sim/car/sensors.h"
 
 namespace satsim::runner {
 
-std::vector<std::int32_t> test_policy(const learner::Tables& tables, double caution_q) {
-  std::vector<std::int32_t> policy(tables.num_states());
-  const std::size_t n = tables.num_actions();
-  for (learner::StateId st = 0; st < tables.num_states(); ++st) {
-    const learner::ActionValues muA = learner::normalise(tables.g_row(st));
-    const learner::ActionValues muR = learner::normalise(tables.l_row(st));
-    policy[st] = static_cast<std::int32_t>(
-        learner::preferred_or_most_acceptable({muA.data(), n}, {muR.data(), n}, caution_q, 0));
-  }
-  return policy;
-}
-
 SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverProfile& subject,
-                          const std::vector<std::int32_t>& policy) {
+                          const learner::StatePolicy& policy) {
   SubjectResult out;
   out.profile = subject;
-  const auto i = static_cast<std::uint64_t>(subject.index);
-  Rng order(derive_named_seed(s.seed, "order", i));
+  Rng order(derive_named_seed(s.seed, "order", static_cast<std::uint64_t>(subject.index)));
   out.haptic_first = order.bernoulli(0.5);
   for (int position = 0; position < 2; ++position) {
     const bool haptic = (position == 0) == out.haptic_first;
-    const auto k = static_cast<std::uint64_t>(s.phases.common_seeds ? 0 : position);
-    SegmentSpec seg;
-    seg.driver = subject.driver;
-    seg.distracted = s.phases.subjects_distracted;
-    seg.eye_off_median_s = subject.distraction.eyes_off.median_s;
-    seg.sim_seed = derive_named_seed(subject.seed, "segment", k);
-    seg.lead_seed = derive_named_seed(s.seed, "lead_segment", 2 * i + k);
-    seg.duration_s = s.phases.test_duration_s;
-    seg.hold_s = s.learner.test_hold_s;
-    seg.label = "subject " + std::to_string(subject.index) + ", " + (haptic ? "haptic" : "passive") + " segment";
-    auto choose = [&](std::int32_t state) {
+    const car::PedalEnvModel model = test_env_model(
+        s, subject, "subject " + std::to_string(subject.index) + ", " + (haptic ? "haptic" : "passive") + " segment");
+    SegmentRecorder recorder(model, s.output.log_rate_hz, s.output.segment_logs);
+    car::PedalEnv env(model, &recorder);
+    std::int32_t state = env.reset(test_seeds(s, subject, position)).state_bin;
+    while (!env.truncated()) {
       throw_if_stop_requested();  // at every decision: a stopped subject drives again on resume
-      return haptic ? policy[static_cast<std::size_t>(state)] : 0;
-    };
-    SegmentResult r = drive_segment(s, seg, s.output.segment_logs, choose, [](const Decision&) {});
-    (haptic ? out.haptic : out.passive) = r.metrics;
-    (haptic ? out.haptic_log : out.passive_log) = std::move(r.log_csv);
+      const learner::ActionId a = haptic ? policy(static_cast<learner::StateId>(state)) : kNoForce;
+      const car::PedalStep d = env.step(static_cast<std::int32_t>(a));
+      if (d.truncated) break;
+      state = d.terminated ? env.reset().state_bin : d.next.state_bin;
+    }
+    (haptic ? out.haptic : out.passive) = recorder.metrics();
+    (haptic ? out.haptic_log : out.passive_log) = recorder.take_log();
   }
   return out;
 }
@@ -84,7 +68,7 @@ learner::TableFile load_policy(const config::FollowingScenario& s) {
 // Runs the subjects the checkpointer does not hold yet; each finished one goes to it.
 std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
                                         const std::vector<car::DriverProfile>& population,
-                                        const std::vector<std::int32_t>& policy, const FollowingOptions& options,
+                                        const learner::StatePolicy& policy, const FollowingOptions& options,
                                         FollowingCheckpointer& checkpoints, double test_wall_before) {
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t n = population.size() - 1;
@@ -154,7 +138,7 @@ FollowingResult run_phases(const config::FollowingScenario& s, const FollowingOp
     out.table_header.seed = out.training->learner_seed;
     out.table_header.epochs_trained = out.training->decisions;
   }
-  out.policy = test_policy(out.tables, s.learner.params.caution_q);
+  out.policy = learner::preferred_or_most_acceptable_policy(out.tables, s.learner.params.caution_q, kNoForce);
   if (s.phases.run != config::PhaseSpec::Run::Train) {
     const auto t1 = std::chrono::steady_clock::now();
     const double before = checkpoints.state().test_wall_seconds;

@@ -3,16 +3,16 @@
 // both, per the scenario's phases).
 //
 // Test policy: per state, "no force" (action 0) when it is strongly satisficing, else the
-// satisficing action of maximal acceptability (learner::preferred_or_most_acceptable);
-// computed once from the tables, so testing draws no learner randomness.
+// satisficing action of maximal acceptability (learner/policy.h,
+// preferred_or_most_acceptable_policy); computed once from the tables, so testing draws no
+// learner randomness. The passive segment never pushes.
 //
 // Subjects: population members 1..N (member 0 is the trainer and never a subject). Each
 // drives a haptic and a passive segment in an order drawn from its own stream
-// (derive_named_seed(root, "order", i)). Segment seeds: driver noise and glances from
-// derive_named_seed(driver seed, "segment", k), the lead's random braking from
-// derive_named_seed(root, "lead_segment", 2 i + k), k = the segment's position (0 first,
-// 1 second), or k = 0 for both when phases.test.common_seeds (the default). Subjects run on worker
-// threads and are reduced in index order: any thread count gives the same bytes.
+// (derive_named_seed(root, "order", i)); the segments' models and seeds are in
+// runner/following_env.h. Each segment is a loop of the gridworld's shape: reset, then per
+// decision action = policy(state) (the passive pedal: no force), env.step(action). Subjects
+// run on worker threads and are reduced in index order: any thread count gives the same bytes.
 
 #include <array>
 #include <cstdint>
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "config/following_scenario.h"
+#include "learner/policy.h"
 #include "learner/table_io.h"
 #include "runner/following_metrics.h"
 #include "runner/following_training.h"
@@ -31,8 +32,9 @@
 
 namespace satsim::runner {
 
-// The Section 5.2 action of every state of `tables` (G/L tables, 3 actions).
-std::vector<std::int32_t> test_policy(const learner::Tables& tables, double caution_q);
+// The pedal's action "no force": the passive pedal's only action, and the one the Section
+// 5.2 rule prefers.
+inline constexpr learner::ActionId kNoForce = 0;
 
 struct SubjectResult {
   car::DriverProfile profile;
@@ -42,13 +44,13 @@ struct SubjectResult {
 };
 
 SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverProfile& subject,
-                          const std::vector<std::int32_t>& policy);
+                          const learner::StatePolicy& policy);
 
 struct FollowingResult {
   std::optional<TrainingResult> training;       // absent when a policy file was tested
   learner::TableFileHeader table_header;        // of the tables trained or loaded
   learner::Tables tables;
-  std::vector<std::int32_t> policy;             // 81 actions
+  learner::StatePolicy policy;                  // the Section 5.2 rule on `tables`, 81 states
   std::vector<car::DriverProfile> population;   // trainer + subjects
   std::vector<SubjectResult> subjects;          // empty for phases.run = "train"
   WilcoxonResult wilcoxon;                      // passive vs haptic danger fractions

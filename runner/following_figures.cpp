@@ -70,8 +70,7 @@ render::LineChart training_curve_chart(const config::FollowingScenario& s, const
 
 render::PolicyMap policy_map(const config::FollowingScenario& s, const FollowingResult& r) {
   render::PolicyMap m;
-  std::size_t force_states = 0;
-  for (auto a : r.policy) force_states += a != 0 ? 1u : 0u;
+  const std::uint32_t force_states = r.policy.states_not_choosing(kNoForce);
   m.title = "Learned test policy (" + std::string(r.training ? "trained" : "from a policy file") + "): force in " +
             std::to_string(force_states) + " of 81 states";
   m.row_axis = "time headway (s)";
@@ -80,7 +79,7 @@ render::PolicyMap policy_map(const config::FollowingScenario& s, const Following
   m.col_edges.assign(s.sensors.inverse_ttc_edges_per_s.begin(), s.sensors.inverse_ttc_edges_per_s.end());
   const std::size_t actions = r.tables.num_actions();
   for (std::size_t a = 0; a < actions; ++a) m.action_names.push_back(action_name(s, a));
-  m.action.assign(r.policy.begin(), r.policy.end());
+  m.action.assign(r.policy.actions().begin(), r.policy.actions().end());
   if (r.training)
     for (std::uint64_t v : r.training->visits) m.visited.push_back(v > 0);
   m.mu_a.assign(actions, std::vector<double>(r.tables.num_states()));
@@ -140,7 +139,7 @@ std::map<std::string, std::string> following_figures(const config::FollowingScen
       files[kTrainingCurveFigure] =
           render::encode_png(render::render_chart_grid(renderer, {training_curve_chart(s, log, r.training->metrics.collisions)}, 1, 1100, 400));
     }
-    if (r.tables.num_states() == car::kStateCount && r.policy.size() == car::kStateCount)
+    if (r.tables.num_states() == car::kStateCount && r.policy.num_states() == car::kStateCount)
       files[kPolicyMapFigure] = render::encode_png(render::render_policy_map(renderer, policy_map(s, r)));
     if (!r.subjects.empty()) {
       const int width = std::max(700, 160 + 70 * static_cast<int>(r.subjects.size() + 1));

@@ -147,8 +147,7 @@ std::string following_summary_json(const config::FollowingScenario& s, const Fol
   j["impedance_haptic"] = haptic.mean(haptic.impedance);
   j["impedance_passive"] = passive.mean(passive.impedance);
   j["haptic_on_fraction"] = haptic.mean(haptic.haptic_on);
-  std::size_t force_states = 0;
-  for (auto a : r.policy) force_states += a != 0 ? 1u : 0u;
+  const std::uint32_t force_states = r.policy.states_not_choosing(kNoForce);
   j["policy_force_states"] = force_states;
   if (r.training) {
     const TrainingResult& t = *r.training;
@@ -188,7 +187,7 @@ std::string policy_csv(const config::FollowingScenario& s, const FollowingResult
     const int hb = static_cast<int>(st) / car::kBinsPerAxis, ib = static_cast<int>(st) % car::kBinsPerAxis;
     const learner::ActionValues muA = learner::normalise(r.tables.g_row(st));
     const learner::ActionValues muR = learner::normalise(r.tables.l_row(st));
-    const int a = r.policy[st];
+    const auto a = static_cast<int>(r.policy(st));
     const std::uint64_t visits = r.training ? r.training->visits[st] : 0;
     const int len = std::snprintf(
         row, sizeof row, "%u,%d,%s,%d,%s,%d,%.9g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%llu\n", st, hb,
@@ -214,7 +213,8 @@ std::string policy_txt(const config::FollowingScenario& s, const FollowingResult
     ss << label;
     for (int ib = 0; ib < car::kBinsPerAxis; ++ib) {
       const auto st = static_cast<std::size_t>(hb * car::kBinsPerAxis + ib);
-      const char c = r.policy[st] == 0 ? '.' : r.policy[st] == 1 ? 's' : 'L';
+      const learner::ActionId a = r.policy(static_cast<learner::StateId>(st));
+      const char c = a == 0 ? '.' : a == 1 ? 's' : 'L';
       const bool unvisited = r.training && r.training->visits[st] == 0;
       ss << " " << (unvisited && c == '.' ? '*' : c);
     }

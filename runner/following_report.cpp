@@ -33,8 +33,7 @@ std::string following_report_md(const config::FollowingScenario& s, const Follow
           " rewarded, " + std::to_string(t.penalised_decisions) + " penalised, " + std::to_string(t.metrics.collisions) +
           " collision steps; " + std::to_string(t.states_visited) + " of 81 states visited.\n";
   }
-  std::size_t force_states = 0;
-  for (auto a : r.policy) force_states += a != 0 ? 1u : 0u;
+  const std::uint32_t force_states = r.policy.states_not_choosing(kNoForce);
   md += "- Policy: a haptic force in " + std::to_string(force_states) + " of 81 states (`policy.txt`).\n";
   if (!r.subjects.empty()) {
     std::vector<double> h, p, d;

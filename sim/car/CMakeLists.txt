@@ -17,6 +17,7 @@ add_library(satsim_car STATIC
   driver_scripted.cpp
   population.cpp
   car_following_sim.cpp
+  pedal_env.cpp
   finite_check.cpp
 )
 target_link_libraries(satsim_car PUBLIC satsim_core PRIVATE ${BULLET_LIBRARIES} satsim_warnings)

@@ -1,7 +1,7 @@
 #pragma once
 // Which quantity of a car-following step first went non-finite (NaN or ±inf), if any:
 // the values that feed the learner's state and reward, the metrics and the logs. The
-// runner checks every step and stops the run on the first one (runner/following_segment.h);
+// pedal environment checks every step and stops the run on the first one (pedal_env.h);
 // without it a NaN gap bins as state 0, compares false against every threshold and the
 // run ends with plausible-looking numbers.
 //

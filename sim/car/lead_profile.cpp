@@ -233,4 +233,16 @@ double LeadProfile::target_accel_mps2(double time_s) const {
   return (b.speed_mps - a.speed_mps) / (b.time_s - a.time_s);
 }
 
+LeadProfile make_lead_profile(const LeadProfileSpec& spec, std::uint64_t seed) {
+  switch (spec.kind) {
+    case LeadProfileSpec::Kind::Constant: return LeadProfile::constant(spec.constant_speed_mps);
+    case LeadProfileSpec::Kind::Sinusoid: return LeadProfile::sinusoid(spec.sinusoid);
+    case LeadProfileSpec::Kind::StopAndGo: return LeadProfile::stop_and_go(spec.stop_and_go);
+    case LeadProfileSpec::Kind::Schedule: return LeadProfile::schedule(spec.schedule);
+    case LeadProfileSpec::Kind::RandomBraking: break;
+  }
+  Rng rng(seed);
+  return LeadProfile::random_braking(spec.random_braking, rng);
+}
+
 }  // namespace satsim::car

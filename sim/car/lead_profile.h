@@ -7,6 +7,7 @@
 // is linear between knots, held at the first knot's speed before it and at the last
 // knot's speed after it; target_accel_mps2 is the slope of the segment (0 outside).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -90,5 +91,20 @@ class LeadProfile {
   std::vector<SpeedKnot> knots_;
   SinusoidParams sine_;
 };
+
+// Which profile a segment's lead follows, before its seed: the random-braking kind is
+// drawn from a seed per segment, the other kinds are the same in every segment.
+struct LeadProfileSpec {
+  enum class Kind { Constant, RandomBraking, Sinusoid, StopAndGo, Schedule };
+  Kind kind = Kind::RandomBraking;
+  double constant_speed_mps = 25.0;
+  RandomBrakingParams random_braking;
+  SinusoidParams sinusoid;
+  StopAndGoParams stop_and_go;
+  std::vector<SpeedKnot> schedule;  // Kind::Schedule (inline, or read from a trace file)
+};
+
+// The profile of `spec`; a random-braking one draws its events from Rng(seed).
+LeadProfile make_lead_profile(const LeadProfileSpec& spec, std::uint64_t seed);
 
 }  // namespace satsim::car

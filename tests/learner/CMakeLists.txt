@@ -15,4 +15,5 @@ satsim_add_test(learner_test
     tabular_learner_test.cpp
     types_test.cpp
     finite_guard_test.cpp
+    policy_test.cpp
   LIBS satsim_learner)

@@ -68,7 +68,7 @@ TEST_F(FollowingFigures, PolicyMapShowsTheTestPolicyAndVisits) {
   const render::PolicyMap m = policy_map(*scenario_, *result_);
   EXPECT_EQ(m.row_edges.size(), 8u);
   EXPECT_EQ(m.col_edges.front(), scenario_->sensors.inverse_ttc_edges_per_s.front());
-  EXPECT_EQ(m.action, std::vector<int>(result_->policy.begin(), result_->policy.end()));
+  EXPECT_EQ(m.action, std::vector<int>(result_->policy.actions().begin(), result_->policy.actions().end()));
   ASSERT_EQ(m.visited.size(), 81u);
   for (std::size_t i = 0; i < 81; ++i) EXPECT_EQ(m.visited[i], result_->training->visits[i] > 0);
   ASSERT_EQ(m.mu_a.size(), 3u);

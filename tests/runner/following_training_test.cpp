@@ -7,7 +7,6 @@
 
 #include "config/scenario.h"
 #include "runner/following_experiment.h"
-#include "runner/following_segment.h"
 
 namespace satsim::runner {
 namespace {
@@ -77,24 +76,6 @@ TEST(FollowingTraining, MinTriesPerActionTriesEveryActionOfAStateKTimes) {
   for (std::uint64_t v : twice.visits) rare += v == 1 || v == 2 ? 1u : 0u;
   EXPECT_LE(twice.states_one_action_tried, rare);
   EXPECT_GT(twice.states_visited, 3u);
-}
-
-TEST(FollowingTraining, TheRewardHasNoHoles) {
-  config::FollowingScenario s = load({{"reward.danger_penalty", "2"}});
-  Decision d;
-  d.comfort.workload_low = d.comfort.impedance_low = true;
-  EXPECT_EQ(decision_reinforcer(s, d), 1.0);   // comfortable over its own steps
-  d.action = 2;
-  EXPECT_EQ(decision_reinforcer(s, d), 1.0);   // a force the foot never felt as work ...
-  d.force_off_gas = true;
-  EXPECT_EQ(decision_reinforcer(s, d), 0.0);   // ... but acting on a foot off the gas earns nothing
-  d.force_off_gas = false;
-  d.comfort.workload_low = false;
-  EXPECT_EQ(decision_reinforcer(s, d), 0.0);   // effort or reversals high
-  d.danger_share = 0.25;
-  EXPECT_EQ(decision_reinforcer(s, d), -0.5);  // danger_penalty x share
-  d.collision = true;
-  EXPECT_EQ(decision_reinforcer(s, d), -1.0);  // collision_penalty
 }
 
 TEST(FollowingTraining, LearnerSeedChangesExplorationButNotTheDriver) {

@@ -17,4 +17,5 @@ satsim_add_test(sim_test
     step_log_check_test.cpp
     car_following_sim_test.cpp
     finite_check_test.cpp
+    pedal_env_test.cpp
   LIBS satsim_car)
