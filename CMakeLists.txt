@@ -33,6 +33,7 @@ if(SATSIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Bullet REQUIRED)            # module mode: BULLET_INCLUDE_DIRS / BULLET_LIBRARIES
@@ -44,6 +45,41 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
+# The Python package (python/): ON by default when pybind11 and Python's headers are found.
+find_package(Python3 COMPONENTS Interpreter Development QUIET)
+if(Python3_Development_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_Development_FOUND AND pybind11_FOUND)
+  option(SATSIM_BUILD_PYTHON "Build the satsim Python package (pybind11)" ON)
+else()
+  option(SATSIM_BUILD_PYTHON "Build the satsim Python package (pybind11)" OFF)
+  message(STATUS "satsim: Python package off (needs pybind11-dev and python3-dev)")
+endif()
+# Where `cmake --install` puts the package folder `satsim/`, relative to the prefix.
+set(SATSIM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+  "Install folder of the satsim Python package, relative to CMAKE_INSTALL_PREFIX")
+if(SATSIM_BUILD_PYTHON)
+  # The static libraries are linked into the extension module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
+# The commit recorded in summary.json (core/version.h.in); empty outside a git checkout.
+set(SATSIM_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE SATSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+  if(NOT git_result EQUAL 0)
+    set(SATSIM_GIT_COMMIT "")
+  else()
+    execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_dirty ERROR_QUIET)
+    if(NOT git_dirty STREQUAL "")
+      string(APPEND SATSIM_GIT_COMMIT "+dirty")
+    endif()
+  endif()
+endif()
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/satsim/version.h @ONLY)
 
 add_subdirectory(core)
@@ -54,11 +90,19 @@ add_subdirectory(config)
 add_subdirectory(runner)
 add_subdirectory(app)
 
+include(cmake/install.cmake)
+
 if(SATSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SATSIM_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "SATSIM_BUILD_PYTHON=ON needs pybind11 (pybind11-dev) and Python3 Development (python3-dev)")
+  endif()
+  add_subdirectory(python)
 endif()
 if(SATSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -12,6 +12,7 @@
 
 #include "app/bench_paper_report.h"
 #include "app/commands.h"
+#include "app/data_dir.h"
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -23,19 +24,11 @@
 #include "runner/sweep_paper.h"
 #include "runner/sweep_plan.h"
 
-#ifndef SATSIM_SOURCE_DIR
-#define SATSIM_SOURCE_DIR "."
-#endif
-
 namespace satsim::app {
 namespace {
 
 constexpr const char* kDefaultOut = "out/bench-paper";
 
-std::filesystem::path sweep_dir() {
-  if (const char* env = std::getenv("SATSIM_SCENARIO_DIR")) return std::filesystem::path(env) / "sweeps";
-  return std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios" / "sweeps";
-}
 
 [[noreturn]] void flag_error(const std::string& flag, const std::string& message) {
   throw InputError({"<command line>", 0, 0}, flag, message);
@@ -58,10 +51,12 @@ runner::PaperScale scale_of(const BenchPaperOptions& o) {
 }
 
 // The command line that runs one shard of this scale, after the executable.
-std::string shard_command(const runner::PaperScale& s) {
+std::string shard_command(const runner::PaperScale& s, const std::string& data_dir) {
   std::string c = "bench paper --learners " + std::to_string(s.learners) + " --epochs " + std::to_string(s.epochs) +
                   " --sections";
   for (const auto& section : s.sections) c += " " + section;
+  if (!data_dir.empty())  // the tasks read the same sweep files
+    c += " --data-dir " + runner::shell_quote(std::filesystem::absolute(data_dir).lexically_normal().string());
   return c + " --quiet";
 }
 
@@ -72,9 +67,9 @@ struct Prepared {
   std::size_t runs = 0;
 };
 
-Prepared prepare(const runner::PaperScale& scale) {
+Prepared prepare(const runner::PaperScale& scale, const std::string& data_dir) {
   Prepared p;
-  p.sweeps = runner::paper_sweeps(scale, sweep_dir());
+  p.sweeps = runner::paper_sweeps(scale, scenario_data_dir(data_dir) / "sweeps");
   for (const auto& s : p.sweeps) {
     p.plans.push_back(runner::expand_sweep(s.spec));
     p.scenarios.push_back(runner::load_sweep_scenarios(s.spec, p.plans.back()));
@@ -89,7 +84,7 @@ int emit(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
   e.satsim = self_executable();
   e.out_dir = std::filesystem::absolute(out).lexically_normal().string();
   e.job_name = "satsim-bench-paper";
-  e.shard_command = shard_command(scale);
+  e.shard_command = shard_command(scale, o.data_dir);
   e.finish_command = "bench paper --from " + runner::shell_quote(e.out_dir);
   e.shards = o.shards > 0 ? o.shards : p.runs;  // one run a task: the longest run bounds the time
   e.partition = o.partition;
@@ -178,7 +173,7 @@ int bench_paper_command(const BenchPaperOptions& o) {
     runner::Shard shard;
     if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
     if (!o.emit.empty() && !o.shard.empty()) flag_error("--emit", "writes the script of every shard; drop --shard");
-    const Prepared p = prepare(scale);
+    const Prepared p = prepare(scale, o.data_dir);
     if (!o.emit.empty()) return emit(o, scale, p, out);
     if (!run(o, scale, p, out, shard)) {
       std::printf("when every shard is done: %s\n",

@@ -68,6 +68,7 @@ struct BenchPaperOptions {
   std::vector<std::string> from; // report from these finished folders (one, or one per shard) without running
   bool quiet = false;            // no progress line, no report on stdout
   std::string progress = "auto"; // auto, always or never (app/progress_line.h)
+  std::string data_dir;          // holds scenarios/ (app/data_dir.h); empty: found as that header says
 };
 // The paper's Section 4 as sweeps (docs/SWEEPS.md, "The paper as sweeps").
 int bench_paper_command(const BenchPaperOptions& options);

@@ -280,6 +280,10 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--jobs", paper.jobs, "--emit parallel: shards at once (default: one per core)")
       ->check(CLI::Range(1, 1024))->check(kDecimal);
   paper_cmd->add_option("--from", paper.from, "Report from finished bench folders (one, or one per shard)");
+  paper_cmd->add_option("--data-dir", paper.data_dir,
+                        "Folder holding the shipped scenarios/ (default: $SATSIM_DATA_DIR, else <prefix>/share/satsim "
+                        "beside the executable, else ./)")
+      ->check(kNonEmpty);
   paper_cmd->add_flag("--quiet", paper.quiet, "No progress line, no report on stdout");
   paper_cmd->add_option("--progress", paper.progress, kProgressHelp)->check(CLI::IsMember({"auto", "always", "never"}));
   paper_cmd->footer("Example: satsim bench paper --learners 20 --epochs 2000 --out out/paper-small\n"

@@ -26,6 +26,7 @@
 #include "runner/sweep_file.h"
 #include "runner/sweep_following.h"
 #include "runner/sweep_plan.h"
+#include "runner/validate_file.h"
 
 namespace satsim::app {
 
@@ -270,48 +271,14 @@ int run_command(const RunOptions& options) {
   return kExitOk;
 }
 
-namespace {
-
-// A file without `mode` that reads as a sweep file is checked as `satsim sweep` would
-// (runner/sweep_file.h: its base, axes and every run's scenario); returns its run count.
-// nullopt: not a sweep file (it has no `base`), so the scenario's own error stands.
-std::optional<std::size_t> validate_as_sweep(const std::string& file) {
-  runner::SweepSpec spec;
-  try {
-    spec = runner::read_sweep_file(file);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find("base: is required") != std::string::npos) return std::nullopt;
-    throw;
-  }
-  const runner::SweepPlan plan = runner::expand_sweep(spec);
-  if (plan.mode == runner::kFollowingMode)
-    (void)runner::load_following_sweep_scenarios(spec, plan);
-  else
-    (void)runner::load_sweep_scenarios(spec, plan);
-  return plan.runs.size();
-}
-
-}  // namespace
-
 int validate_command(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   int status = kExitOk;
   for (const auto& f : files) {
     try {
-      config::LoadedScenario loaded;
-      try {
-        loaded = config::load_scenario(f, parse_overrides(overrides, std::nullopt));
-      } catch (const InputError& e) {
-        if (std::string(e.what()).find("mode: is required") == std::string::npos || !overrides.empty()) throw;
-        const std::optional<std::size_t> runs = validate_as_sweep(f);
-        if (!runs) throw;
+      if (const std::optional<std::size_t> runs = runner::validate_file(f, parse_overrides(overrides, std::nullopt)))
         std::printf("%s: ok (a sweep of %zu runs)\n", f.c_str(), *runs);
-        continue;
-      }
-      if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
-        (void)runner::build_worlds(*grid);  // random worlds must be drawable too
       else
-        (void)runner::following_population(std::get<config::FollowingScenario>(loaded.spec));
-      std::printf("%s: ok\n", f.c_str());
+        std::printf("%s: ok\n", f.c_str());
     } catch (const InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       status = kExitBadInput;

@@ -1,5 +1,7 @@
 #include "render/font_atlas.h"
 
+#include <cstdlib>
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
@@ -25,7 +27,9 @@ struct FtFaceDeleter {
 }  // namespace
 
 std::filesystem::path font_file(FontFace face) {
-  const std::filesystem::path dir = "/usr/share/fonts/truetype/dejavu";
+  // Debian's fonts-dejavu-core, or $SATSIM_FONT_DIR (a folder holding the two DejaVu files).
+  const char* env = std::getenv("SATSIM_FONT_DIR");
+  const std::filesystem::path dir = env != nullptr && *env != '\0' ? env : "/usr/share/fonts/truetype/dejavu";
   return face == FontFace::mono ? dir / "DejaVuSansMono.ttf" : dir / "DejaVuSans.ttf";
 }
 

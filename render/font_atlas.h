@@ -12,7 +12,7 @@ namespace satsim::render {
 
 enum class FontFace { sans, mono };
 
-// DejaVu fonts from Debian's fonts-dejavu-core.
+// DejaVu fonts from Debian's fonts-dejavu-core, or from $SATSIM_FONT_DIR when set.
 std::filesystem::path font_file(FontFace face);
 
 struct Glyph {

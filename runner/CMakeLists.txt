@@ -22,3 +22,5 @@ target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_executi
 target_sources(satsim_runner PRIVATE run_folder.cpp)
 # The merge command a sharded sweep prints (runner/merge_hint.h).
 target_sources(satsim_runner PRIVATE merge_hint.cpp)
+# What `satsim validate` checks, shared with the Python package (runner/validate_file.h).
+target_sources(satsim_runner PRIVATE validate_file.cpp)

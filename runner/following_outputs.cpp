@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "satsim/version.h"
+
 #include "config/scenario.h"
 #include "learner/satisficing_sets.h"
 #include "render/car_scene.h"
@@ -73,6 +75,9 @@ std::string following_summary_json(const config::FollowingScenario& s, const Fol
   const double dt = s.world.dt_s;
   Json j;
   j["mode"] = "car_following";
+  j["satsim"]["version"] = kVersion;  // what made the run; summary.json is never hashed (wall_seconds)
+  if (*kGitCommit != '\0') j["satsim"]["commit"] = kGitCommit;
+  else j["satsim"]["commit"] = nullptr;
   j["name"] = s.name;
   j["seed"] = s.seed;
   j["phases"] = s.phases.run == config::PhaseSpec::Run::Train ? "train"

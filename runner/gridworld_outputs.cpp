@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "satsim/version.h"
+
 #include "learner/table_io.h"
 #include "runner/converged_to.h"
 #include "runner/gridworld_figures.h"
@@ -53,6 +55,9 @@ std::string worlds_csv(const std::vector<AlgorithmResult>& results) {
 std::string gridworld_summary_json(const config::GridScenario& s, const std::vector<AlgorithmResult>& results) {
   nlohmann::ordered_json root;
   root["mode"] = "gridworld";
+  root["satsim"]["version"] = kVersion;  // what made the run; summary.json is never hashed (wall_seconds)
+  if (*kGitCommit != '\0') root["satsim"]["commit"] = kGitCommit;
+  else root["satsim"]["commit"] = nullptr;
   root["scenario"] = s.name;
   root["seed"] = s.seed;
   root["rc"] = s.rc;

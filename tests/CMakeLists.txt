@@ -29,3 +29,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/section5_study_tiny)
   set_tests_properties(section5_study_tiny PROPERTIES TIMEOUT 300)
 endif()
+
+# The installed C++ library: cmake --install into a temporary prefix, then a consumer project
+# that find_package(satsim)s it (tests/install/consumer).
+add_test(NAME install_consumer
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

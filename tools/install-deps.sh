@@ -9,6 +9,7 @@ packages=(
   gnuplot-nox
   parallel                      # GNU parallel: the scripts of satsim sweep / bench paper --emit parallel
   python3                       # tools/section5_study.py and its test
+  python3-dev pybind11-dev python3-numpy python3-pytest   # the satsim Python package (python/) and its tests
   clang-14 libclang-rt-14-dev   # tools/fuzz.sh: libFuzzer with ASan/UBSan
 )
 missing=()

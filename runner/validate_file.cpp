@@ -1,0 +1,50 @@
+#include "runner/validate_file.h"
+
+#include "config/scenario.h"
+#include "core/input_error.h"
+#include "runner/following_experiment.h"
+#include "runner/gridworld_experiment.h"
+#include "runner/sweep_file.h"
+#include "runner/sweep_following.h"
+#include "runner/sweep_plan.h"
+
+namespace satsim::runner {
+namespace {
+
+// nullopt: not a sweep file (it has no `base`), so the scenario's own error stands.
+std::optional<std::size_t> validate_as_sweep(const std::string& file) {
+  SweepSpec spec;
+  try {
+    spec = read_sweep_file(file);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("base: is required") != std::string::npos) return std::nullopt;
+    throw;
+  }
+  const SweepPlan plan = expand_sweep(spec);
+  if (plan.mode == kFollowingMode)
+    (void)load_following_sweep_scenarios(spec, plan);
+  else
+    (void)load_sweep_scenarios(spec, plan);
+  return plan.runs.size();
+}
+
+}  // namespace
+
+std::optional<std::size_t> validate_file(const std::string& file, const std::vector<config::Override>& overrides) {
+  config::LoadedScenario loaded;
+  try {
+    loaded = config::load_scenario(file, overrides);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("mode: is required") == std::string::npos || !overrides.empty()) throw;
+    const std::optional<std::size_t> runs = validate_as_sweep(file);
+    if (!runs) throw;
+    return runs;
+  }
+  if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
+    (void)build_worlds(*grid);  // random worlds must be drawable too
+  else
+    (void)following_population(std::get<config::FollowingScenario>(loaded.spec));
+  return std::nullopt;
+}
+
+}  // namespace satsim::runner
