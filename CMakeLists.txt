@@ -46,6 +46,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 # The Python package (python/): ON by default when pybind11 and Python's headers are found.
+# Debian's interpreter by default: tools/install-deps.sh installs numpy and pytest for it,
+# and a python3 placed first on PATH (a pyenv build, say) may have neither.
+# -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the satsim package is built and tested for")
+endif()
 find_package(Python3 COMPONENTS Interpreter Development QUIET)
 if(Python3_Development_FOUND)
   find_package(pybind11 CONFIG QUIET)
