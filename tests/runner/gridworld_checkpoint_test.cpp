@@ -53,8 +53,11 @@ void expect_same_results(const config::GridScenario& s, const std::vector<Algori
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].tables == b[i].tables);
   auto oa = gridworld_outputs(s, a), ob = gridworld_outputs(s, b);
-  for (const auto& [name, bytes] : oa.files())
-    if (name != "summary.json") EXPECT_TRUE(bytes == ob.files().at(name)) << name;
+  for (const auto& [name, bytes] : oa.files()) {
+    if (name != "summary.json") {
+      EXPECT_TRUE(bytes == ob.files().at(name)) << name;
+    }
+  }
 }
 
 GridCheckpoint read_back(const std::filesystem::path& dir, const config::GridScenario& s) {
