@@ -10,7 +10,6 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(learner)
-add_subdirectory(gridworld)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(config)

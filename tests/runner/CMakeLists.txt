@@ -1,6 +1,6 @@
 satsim_add_test(runner_test SOURCES statistics_test.cpp gridworld_experiment_test.cpp learner_board_test.cpp LIBS satsim_runner)
 # Car-following mode: Wilcoxon test, a short run end to end, training.
-target_sources(runner_test PRIVATE following_wilcoxon_test.cpp following_run_test.cpp
+target_sources(runner_test PRIVATE wilcoxon_test.cpp following_run_test.cpp
                following_training_test.cpp)
 # Pictures of runs: gridworld policy/value maps, car-following episode snapshots.
 target_sources(runner_test PRIVATE gridworld_pictures_test.cpp gridworld_figures_test.cpp episode_pictures_test.cpp

@@ -1,7 +1,7 @@
 // NaN and infinity stop a run with an error naming where, when and what: the pedal
 // learner's tables (runner/following_training.cpp) and a gridworld learner's tables
 // (runner/gridworld_experiment.cpp). The physics of a car-following segment is checked in
-// its environment (tests/sim/pedal_env_test.cpp).
+// its environment (tests/sim/car/pedal_env_test.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>

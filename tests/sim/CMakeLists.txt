@@ -1,21 +1,3 @@
-# tests for sim/car (one executable; each engineer appends its sources to the list).
-satsim_add_test(sim_test
-  SOURCES
-    powertrain_test.cpp
-    road_world_test.cpp
-    lead_profile_test.cpp
-    lead_controller_test.cpp
-    determinism_test.cpp
-    pedal_test.cpp
-    sensors_test.cpp
-    idm_test.cpp
-    driver_test.cpp
-    distraction_test.cpp
-    population_test.cpp
-    comfort_test.cpp
-    step_log_test.cpp
-    step_log_check_test.cpp
-    car_following_sim_test.cpp
-    finite_check_test.cpp
-    pedal_env_test.cpp
-  LIBS satsim_car)
+# tests for sim/: one folder per sim/ folder, as the sources are laid out.
+add_subdirectory(car)
+add_subdirectory(gridworld)
