@@ -19,7 +19,11 @@ stage() {
 }
 
 sanitized_tests() {
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_SANITIZE=ON -DSATSIM_BUILD_BENCH=OFF >/dev/null
+  # No Python package here: an ASan-instrumented extension cannot be loaded into an
+  # uninstrumented interpreter (the Release stage tests it), and for the same reason the
+  # install test (a consumer linking the instrumented libraries without ASan) is left out.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_SANITIZE=ON -DSATSIM_BUILD_BENCH=OFF \
+    -DSATSIM_BUILD_PYTHON=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   # Mesa (libOSMesa, llvmpipe) keeps a few hundred bytes per context until exit: its leaks,
   # not ours, so LeakSanitizer is told to ignore allocations made inside those libraries.
@@ -27,7 +31,7 @@ sanitized_tests() {
   # halt_on_error: a UB report fails the test that triggered it.
   LSAN_OPTIONS="suppressions=$PWD/build-asan/lsan.supp:print_suppressions=0" ASAN_OPTIONS=detect_leaks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^regression'
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^regression|^install_consumer$'
 }
 
 stage "asan+ubsan build and unit tests" sanitized_tests

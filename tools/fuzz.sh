@@ -20,7 +20,7 @@ targets=(override_fuzz sweep_fuzz scenario_fuzz table_fuzz step_log_fuzz merge_c
   trace_fuzz)
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSATSIM_FUZZ=ON \
-  -DSATSIM_BUILD_TESTS=OFF -DSATSIM_BUILD_BENCH=OFF >/dev/null
+  -DSATSIM_BUILD_TESTS=OFF -DSATSIM_BUILD_BENCH=OFF -DSATSIM_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" --target "${targets[@]}" -j"$jobs"
 
 seed() {  # seed <corpus dir> <files...>: copies seeds in under content-free names
