@@ -86,7 +86,8 @@ std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMo
   return [line](const runner::SweepProgress& p) {
     const std::string runs = std::to_string(p.done) + "/" + std::to_string(p.pending) + " runs";
     if (p.learners_total > 0)  // within a run too: a gridworld sweep counts learners
-      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners (" + runs + ")");
+      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners (" + runs + ")",
+                 p.eta_s);
     else
       line->show(p.done, p.pending, "runs");
   };

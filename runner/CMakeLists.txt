@@ -16,7 +16,7 @@ target_sources(satsim_runner PRIVATE sweep_pool.cpp sweep_following.cpp)
 # satsim check: expectations of scenario files against their runs.
 target_sources(satsim_runner PRIVATE check.cpp)
 # Sweeps: sweep files, expansion and plan, resumable execution, merge and report, cluster scripts.
-target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_merge.cpp sweep_emit.cpp
+target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_eta.cpp sweep_merge.cpp sweep_emit.cpp
   sweep_results.cpp sweep_paper.cpp sweep_figures.cpp)
 # The output folder of a run: default place, whose run it holds, replaced whole (runner/run_folder.h).
 target_sources(satsim_runner PRIVATE run_folder.cpp)

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/run_folder.h"
+#include "runner/sweep_eta.h"
 #include "runner/sweep_pool.h"
 #include "runner/sweep_results.h"
 
@@ -98,13 +99,21 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   std::atomic<std::uint64_t> steps{0};
   std::atomic<std::size_t> learners_done{0};
   std::size_t learners_total = 0;
-  for (const Pending& p : pending) learners_total += learners_of((*p.part->scenarios)[p.index]);
+  std::vector<SweepEta::Run> eta_runs;
+  for (const Pending& p : pending) {
+    const auto& scenario = (*p.part->scenarios)[p.index];
+    learners_total += learners_of(scenario);
+    eta_runs.push_back({scenario.algorithms, learners_of(scenario) / std::max<std::size_t>(1, scenario.algorithms.size())});
+  }
+  SweepEta eta(std::move(eta_runs), options.threads);
+  const auto seconds = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::function<void(const SweepProgress&)> progress;
   if (options.progress)
     progress = [&](const SweepProgress& runs) {
       SweepProgress p = runs;
       p.learners_done = learners_done.load();
       p.learners_total = learners_total;
+      p.eta_s = eta.eta_s();
       options.progress(p);
     };
   run_sweep_jobs(
@@ -115,9 +124,11 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         ExperimentOptions eo;
         eo.threads = threads;
         std::size_t counted = 0;  // this run's learners in learners_done
+        eta.start(k, seconds(), threads);
         eo.progress = [&](std::size_t done, std::size_t) {
           learners_done.fetch_add(done - counted);
           counted = done;
+          eta.report(k, done, seconds());
         };
         const auto results = run_grid_experiment(scenario, eo);
         learners_done.fetch_add(learners_of(scenario) - counted);

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct SweepProgress {
   // Gridworld sweeps: learners finished and in all of this call's runs, so that progress
   // moves within a run too (0 and 0 for car-following sweeps).
   std::size_t learners_done = 0, learners_total = 0;
+  // Gridworld sweeps: seconds left, weighted by each algorithm's measured cost per learner
+  // (runner/sweep_eta.h); empty until a learner has been measured, or for car-following.
+  std::optional<double> eta_s = std::nullopt;
 };
 
 struct SweepRunOptions {

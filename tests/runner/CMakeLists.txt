@@ -27,7 +27,7 @@ target_sources(sweep_test PRIVATE merge_hint_test.cpp)
 # The number format of the sweep and bench reports (runner/report_text.h).
 target_sources(sweep_test PRIVATE report_text_test.cpp)
 # The sweep worker pool: every job once, the lowest-numbered job's error on any thread count.
-target_sources(sweep_test PRIVATE sweep_pool_test.cpp)
+target_sources(sweep_test PRIVATE sweep_pool_test.cpp sweep_eta_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
