@@ -1,5 +1,7 @@
 #include "runner/following_env.h"
 
+#include "core/rng.h"
+
 namespace satsim::runner {
 namespace {
 
@@ -55,6 +57,11 @@ car::PedalSeeds test_seeds(const config::FollowingScenario& s, const car::Driver
   const auto i = static_cast<std::uint64_t>(subject.index);
   const auto k = static_cast<std::uint64_t>(s.phases.common_seeds ? 0 : position);
   return {derive_named_seed(subject.seed, "segment", k), derive_named_seed(s.seed, "lead_segment", 2 * i + k)};
+}
+
+bool haptic_first(const config::FollowingScenario& s, const car::DriverProfile& subject) {
+  Rng order(derive_named_seed(s.seed, "order", static_cast<std::uint64_t>(subject.index)));
+  return order.bernoulli(0.5);
 }
 
 }  // namespace satsim::runner

@@ -28,4 +28,8 @@ car::PedalEnvModel test_env_model(const config::FollowingScenario& s, const car:
                                   std::string label);
 car::PedalSeeds test_seeds(const config::FollowingScenario& s, const car::DriverProfile& subject, int position);
 
+// Whether `subject` drives its haptic segment first (position 0, the passive one at 1): one
+// bernoulli(0.5) draw from Rng(derive_named_seed(root, "order", subject index)).
+bool haptic_first(const config::FollowingScenario& s, const car::DriverProfile& subject);
+
 }  // namespace satsim::runner

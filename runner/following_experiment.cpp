@@ -18,8 +18,7 @@ SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverP
                           const learner::StatePolicy& policy) {
   SubjectResult out;
   out.profile = subject;
-  Rng order(derive_named_seed(s.seed, "order", static_cast<std::uint64_t>(subject.index)));
-  out.haptic_first = order.bernoulli(0.5);
+  out.haptic_first = haptic_first(s, subject);
   for (int position = 0; position < 2; ++position) {
     const bool haptic = (position == 0) == out.haptic_first;
     const car::PedalEnvModel model = test_env_model(
