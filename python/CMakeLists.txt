@@ -9,6 +9,7 @@ pybind11_add_module(_satsim MODULE
   src/rng_binding.cpp
   src/gridworld_binding.cpp
   src/learner_binding.cpp
+  src/pedal_binding.cpp
   src/run_binding.cpp)
 target_link_libraries(_satsim PRIVATE satsim_runner satsim_render satsim_warnings)
 set(SATSIM_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/satsim)
@@ -44,7 +45,14 @@ if(SATSIM_BUILD_TESTS)
   add_test(NAME python_example_random_agent_frame
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/random_agent_frame.py
             ${CMAKE_CURRENT_BINARY_DIR}/random_agent.png)
-  set_tests_properties(python_example_train_gridworld python_example_random_agent_frame PROPERTIES
+  add_test(NAME python_example_train_pedal
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/train_pedal.py)
+  add_test(NAME python_example_random_pedal_frame
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/random_pedal_frame.py
+            ${CMAKE_CURRENT_BINARY_DIR}/random_pedal.png)
+  set_tests_properties(python_example_train_gridworld python_example_random_agent_frame
+                       python_example_train_pedal python_example_random_pedal_frame PROPERTIES
     TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};LP_NUM_THREADS=2")
   set_tests_properties(python_example_train_gridworld PROPERTIES PASS_REGULAR_EXPRESSION "path length [0-9]+ steps")
+  set_tests_properties(python_example_train_pedal PROPERTIES PASS_REGULAR_EXPRESSION "policy force states: [0-9]+ of 81")
 endif()

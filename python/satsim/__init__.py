@@ -1,7 +1,8 @@
 """satsim: a testbed for satisficing Q-learning, from Python.
 
-Environments with the Gymnasium API shape (no gymnasium needed): ``GridWorldEnv``.
-Learners: ``SatisficingLearner``, ``QLearner``, ``NormalizedSoftmaxLearner``.
+Environments with the Gymnasium API shape (no gymnasium needed): ``GridWorldEnv``, ``PedalEnv``.
+Learners: ``SatisficingLearner``, ``QLearner``, ``NormalizedSoftmaxLearner``; the runner's pedal
+behaviour policy ``TryEveryActionFirst``.
 Whole experiments: ``run`` and ``validate`` (what ``satsim run`` / ``satsim validate`` do).
 Spaces: ``Discrete``, ``Box``. Streams: ``Rng``, ``learner_seed``, ``derive_named_seed``.
 Errors: ``InputError`` (a ValueError carrying the tool's located one-line message),
@@ -18,16 +19,18 @@ from ._satsim import (  # noqa: F401  (the compiled part)
     ResetNeeded,
     Rng,
     SatisficingLearner,
+    TryEveryActionFirst,
     derive_named_seed,
     learner_seed,
 )
 from .spaces import Box, Discrete, Space  # noqa: F401
 from .gridworld import GridWorldEnv  # noqa: F401
+from .pedal import PedalEnv  # noqa: F401
 from .learners import load_learner  # noqa: F401
 from .experiment import run, validate  # noqa: F401
 
 __all__ = [
     "Box", "Discrete", "GridWorldEnv", "InputError", "NormalizedSoftmaxLearner", "NumericalError",
-    "QLearner", "ResetNeeded", "Rng", "SatisficingLearner", "Space", "derive_named_seed",
-    "learner_seed", "load_learner", "run", "validate", "__version__",
+    "PedalEnv", "QLearner", "ResetNeeded", "Rng", "SatisficingLearner", "Space", "TryEveryActionFirst",
+    "derive_named_seed", "learner_seed", "load_learner", "run", "validate", "__version__",
 ]

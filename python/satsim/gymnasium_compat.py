@@ -1,7 +1,8 @@
 """Gymnasium wrappers of the satsim environments, for code that checks ``isinstance(env, gymnasium.Env)``.
 
-``satsim.gymnasium_compat.GridWorldEnv`` subclasses ``gymnasium.Env`` when gymnasium can be imported,
-and holds a ``satsim.GridWorldEnv``; its spaces are gymnasium's own ``Discrete``. Without gymnasium,
+``satsim.gymnasium_compat.GridWorldEnv`` (``PedalEnv``) subclasses ``gymnasium.Env`` when gymnasium can
+be imported, and holds a ``satsim.GridWorldEnv`` (``satsim.PedalEnv``); its spaces are gymnasium's own
+``Discrete`` / ``Box``. Without gymnasium,
 importing this module raises ImportError naming what is missing; ``satsim.GridWorldEnv`` itself never
 needs gymnasium.
 """
@@ -13,6 +14,7 @@ except ImportError as e:  # pragma: no cover - the tests inject a fake gymnasium
                       "has the same API without it") from e
 
 from . import gridworld as _gridworld
+from . import pedal as _pedal
 
 
 def _space(space):
@@ -55,3 +57,10 @@ class GridWorldEnv(SatsimEnv):
 
     def __init__(self, *args, **kwargs):
         super().__init__(_gridworld.GridWorldEnv(*args, **kwargs))
+
+
+class PedalEnv(SatsimEnv):
+    """``satsim.PedalEnv(*args, **kwargs)`` as a gymnasium.Env."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(_pedal.PedalEnv(*args, **kwargs))

@@ -1,5 +1,7 @@
 // satsim.SatisficingLearner, satsim.QLearner, satsim.NormalizedSoftmaxLearner: the learner/
-// classes with their own streams, range checks at the Python boundary and table files.
+// classes with their own streams, range checks at the Python boundary and table files; and
+// satsim.TryEveryActionFirst, the behaviour policy of the runner's pedal training
+// (learner/policy.h), which draws from the learner's `rng`.
 //
 // Streams, as the runner's learner of seed s (runner/gridworld_experiment.cpp):
 // act/update draw from Rng(derive_named_seed(s, "learn")) (the `rng` attribute; pass
@@ -21,6 +23,7 @@
 #include "learner/finite_guard.h"
 #include "learner/learner_params.h"
 #include "learner/normalized_softmax_learner.h"
+#include "learner/policy.h"
 #include "learner/q_learner.h"
 #include "learner/satisficing_learner.h"
 #include "learner/table_io.h"
@@ -290,7 +293,28 @@ Algorithm parse_exploration(const std::string& name, const std::string& cls, boo
 
 const char* kTablesDoc = " Tables (G, L or Q) are read as numpy COPIES.";
 
+template <class L>
+learner::ActionId behaviour_action(learner::TryEveryActionFirst& b, std::uint32_t states, std::uint32_t actions,
+                                   PyLearner<L>& p, std::int64_t s) {
+  if (p.l_.num_states() != states || p.l_.num_actions() != actions)
+    throw py::value_error("TryEveryActionFirst: made for " + std::to_string(states) + " states and " +
+                          std::to_string(actions) + " actions, the learner has " +
+                          std::to_string(p.l_.num_states()) + " and " + std::to_string(p.l_.num_actions()));
+  return b(p.l_, p.state(s, "TryEveryActionFirst"), *p.rng_);
+}
+
+struct PyTryEveryActionFirst {
+  learner::TryEveryActionFirst b;
+  std::uint32_t states, actions;
+  void check(std::int64_t s, std::int64_t a) const {
+    if (s < 0 || s >= states) throw py::value_error("TryEveryActionFirst: state must be in [0, " + std::to_string(states) + ")");
+    if (a < 0 || a >= actions) throw py::value_error("TryEveryActionFirst: action must be in [0, " + std::to_string(actions) + ")");
+  }
+};
+
 }  // namespace
+
+py::dict learner_params_dict(const LearnerParams& p) { return params_dict(p); }
 
 void register_learners(py::module_& m) {
   const auto max_states = std::int64_t{1} << 31;
@@ -326,6 +350,15 @@ the strongly satisficing set; test_action() does the same on the test stream.)do
           if (preferred < 0 || preferred >= p.l_.num_actions()) throw py::value_error("preferred_action: no action " + std::to_string(preferred));
           return p.l_.preferred_action(p.state(s, "preferred_action"), static_cast<learner::ActionId>(preferred));
         }, py::arg("state"), py::arg("preferred"), "The Section 5.2 deterministic rule at `state`.")
+        .def("policy", [](const P& p, std::int64_t preferred) {
+          if (preferred < 0 || preferred >= p.l_.num_actions()) throw py::value_error("policy: no action " + std::to_string(preferred));
+          const learner::StatePolicy pol = learner::preferred_or_most_acceptable_policy(
+              p.l_.tables(), p.l_.params().caution_q, static_cast<learner::ActionId>(preferred));
+          return std::vector<learner::ActionId>(pol.actions().begin(), pol.actions().end());
+        }, py::arg("preferred") = 0,
+        "The Section 5.2 rule on every state (learner/policy.h, preferred_or_most_acceptable_policy), as the "
+        "runner tests a pedal: `preferred` where it is strongly satisficing, else the satisficing action of "
+        "maximal mu_A. A list of one action per state; no randomness.")
         .def_static("load", [](const std::string& path, py::object seed) {
           return load_as<L>(path, seed, "SatisficingLearner", [](Algorithm a) { return a == Algorithm::Satisficing; });
         }, py::arg("path"), py::arg("seed") = py::none(),
@@ -398,6 +431,45 @@ rng=None, **params); exploration "normalized_softmax" (the paper's) or "normaliz
             return a == Algorithm::NormalizedSoftmax || a == Algorithm::NormalizedBoltzmann;
           });
         }, py::arg("path"), py::arg("seed") = py::none());
+  }
+  {
+    using T = PyTryEveryActionFirst;
+    py::class_<T>(m, "TryEveryActionFirst", R"doc(
+The behaviour policy of the runner's pedal training (learner/policy.h): every action of a state is
+tried `tries_per_action` times, in random order, before the learner's own act() takes over.
+
+TryEveryActionFirst(num_states, num_actions, tries_per_action); policy(learner, state) -> action
+draws from learner.rng (one below() draw while a state has an action short of its tries, else
+act()'s own draws) and counts the try.)doc")
+        .def(py::init([max_states, max_actions](std::int64_t ns, std::int64_t na, std::int64_t k) {
+               const std::string cls = "TryEveryActionFirst";
+               if (k < 0 || k > 0xffffffffLL)
+                 throw py::value_error("TryEveryActionFirst: tries_per_action must be >= 0, got " + std::to_string(k));
+               const auto s = count(ns, cls, "num_states", max_states), a = count(na, cls, "num_actions", max_actions);
+               return T{learner::TryEveryActionFirst(s, a, static_cast<std::uint32_t>(k)), s, a};
+             }),
+             py::arg("num_states"), py::arg("num_actions"), py::arg("tries_per_action"))
+        .def("__call__", [](T& t, PyLearner<learner::SatisficingLearner>& l, std::int64_t s) {
+               return behaviour_action(t.b, t.states, t.actions, l, s);
+             }, py::arg("learner"), py::arg("state"))
+        .def("__call__", [](T& t, PyLearner<learner::QLearner>& l, std::int64_t s) {
+               return behaviour_action(t.b, t.states, t.actions, l, s);
+             }, py::arg("learner"), py::arg("state"))
+        .def("__call__", [](T& t, PyLearner<learner::NormalizedSoftmaxLearner>& l, std::int64_t s) {
+               return behaviour_action(t.b, t.states, t.actions, l, s);
+             }, py::arg("learner"), py::arg("state"))
+        .def("tries", [](const T& t, std::int64_t s, std::int64_t a) {
+               t.check(s, a);
+               return t.b.tries(static_cast<learner::StateId>(s), static_cast<learner::ActionId>(a));
+             }, py::arg("state"), py::arg("action"))
+        .def("visits", [](const T& t, std::int64_t s) {
+               t.check(s, 0);
+               return t.b.visits(static_cast<learner::StateId>(s));
+             }, py::arg("state"), "Actions chosen in `state` so far.")
+        .def("actions_tried", [](const T& t, std::int64_t s) {
+               t.check(s, 0);
+               return t.b.actions_tried(static_cast<learner::StateId>(s));
+             }, py::arg("state"), "Distinct actions chosen in `state` at least once.");
   }
   m.def("_table_file_algorithm", [](const std::string& path) {
     return std::string(learner::algorithm_name(learner::load_tables(path).header.algorithm));

@@ -12,5 +12,6 @@ PYBIND11_MODULE(_satsim, m) {
   satsim::python::register_rng(m);
   satsim::python::register_gridworld(m);
   satsim::python::register_learners(m);
+  satsim::python::register_pedal(m);
   satsim::python::register_run(m);
 }

@@ -55,6 +55,21 @@ def test_wrapper_is_a_gymnasium_env(fake_gymnasium):
     env.close()
 
 
+def test_pedal_wrapper(fake_gymnasium, source_dir):
+    compat = importlib.import_module("satsim.gymnasium_compat")
+    scenario = source_dir / "scenarios" / "following" / "default.toml"
+    env = compat.PedalEnv(scenario, set={"simulation.train_duration_s": 30})
+    assert isinstance(env, fake_gymnasium.Env)
+    assert isinstance(env.observation_space, fake_gymnasium.spaces.Box) and env.observation_space.shape == (7,)
+    assert env.action_space.n == 3
+    plain = satsim.PedalEnv(scenario, set={"simulation.train_duration_s": 30})
+    assert np.array_equal(env.reset(seed=2)[0], plain.reset(seed=2)[0])
+    for a in [0, 1, 2, 0]:
+        got, want = env.step(a), plain.step(a)
+        assert np.array_equal(got[0], want[0]) and got[1:4] == want[1:4]
+    env.close()
+
+
 def test_without_gymnasium_the_import_says_so(monkeypatch):
     monkeypatch.setitem(sys.modules, "gymnasium", None)  # import gymnasium -> ImportError
     monkeypatch.delitem(sys.modules, "satsim.gymnasium_compat", raising=False)
