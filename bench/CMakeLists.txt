@@ -27,3 +27,9 @@ target_link_libraries(optimal_policy PRIVATE satsim_gridworld satsim_warnings)
 # checkpoint_bench: size and write time of a gridworld checkpoint at its largest (owner: resume).
 add_executable(checkpoint_bench checkpoint_bench.cpp)
 target_link_libraries(checkpoint_bench PRIVATE satsim_runner satsim_warnings)
+
+# pedal_bench: decisions per second of the pedal's training, with and without the runner's
+# recorder, for bench/python_bench.py's PedalEnv comparison (owner: runner).
+add_executable(pedal_bench pedal_bench.cpp)
+target_link_libraries(pedal_bench PRIVATE satsim_runner benchmark::benchmark satsim_warnings)
+target_compile_definitions(pedal_bench PRIVATE SATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
