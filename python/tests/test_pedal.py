@@ -106,19 +106,30 @@ def test_subject_segments(default_scenario):
 
 
 def test_reset_continues_after_a_collision_and_truncation_needs_reset(default_scenario):
-    env = satsim.PedalEnv(default_scenario, set={"simulation.train_duration_s": 20})
+    # With end_episode a collision ends the episode; the scenario's seeds meet one within 40 s.
+    env = satsim.PedalEnv(default_scenario, set={"simulation.train_duration_s": 40, "road.on_collision": "end_episode"})
     env.reset()
+    terminations = 0
     truncated = False
     while not truncated:
-        _, _, terminated, truncated, _ = env.step(0)
+        _, _, terminated, truncated, info = env.step(0)
         if terminated and not truncated:
+            terminations += 1
+            assert info["collision"]
+            with pytest.raises(satsim.ResetNeeded, match="reset\\(\\) continues the segment"):
+                env.step(0)
+            t = env.segment_time_s
             _, info = env.reset()
-            assert not info["new_segment"]
+            assert not info["new_segment"] and info["episode"] == terminations
+            assert info["segment_time_s"] == t  # the clock runs on
+    assert terminations >= 1
     with pytest.raises(satsim.ResetNeeded, match="segment's time is over"):
         env.step(0)
     _, info = env.reset()
-    assert info["new_segment"] and info["segment_time_s"] == 0
+    assert info["new_segment"] and info["segment_time_s"] == 0 and info["episode"] == 0
     assert env.seeds != env.scenario_seeds  # the next segment's seeds
+    env.reset(seed=5)
+    assert env.seeds == (satsim.derive_named_seed(5, "pedal_sim"), satsim.derive_named_seed(5, "pedal_lead"))
 
 
 def test_bad_input(default_scenario, source_dir):
