@@ -438,7 +438,7 @@ rng=None, **params); exploration "normalized_softmax" (the paper's) or "normaliz
 The behaviour policy of the runner's pedal training (learner/policy.h): every action of a state is
 tried `tries_per_action` times, in random order, before the learner's own act() takes over.
 
-TryEveryActionFirst(num_states, num_actions, tries_per_action); policy(learner, state) -> action
+TryEveryActionFirst(num_states, num_actions, tries_per_action); behaviour(learner, state) -> action
 draws from learner.rng (one below() draw while a state has an action short of its tries, else
 act()'s own draws) and counts the try.)doc")
         .def(py::init([max_states, max_actions](std::int64_t ns, std::int64_t na, std::int64_t k) {
