@@ -4,13 +4,14 @@ import json
 import os
 
 from . import _satsim
+from ._env import EnvLifecycle
 from ._toml import overrides, toml_value
 from .spaces import Discrete
 
 _SCENARIO_CAP = object()  # max_episode_steps default: the scenario's learning_step_cap
 
 
-class GridWorldEnv(_satsim._GridWorldCore):
+class GridWorldEnv(EnvLifecycle, _satsim._GridWorldCore):
     """The gridworld of ``satsim run`` (sim/gridworld: ``GridWorld::step``), one step per call.
 
     ``GridWorldEnv(scenario=None, *, map_text=None, rc=None, rewards=None, set=None, world=0,
@@ -90,27 +91,6 @@ class GridWorldEnv(_satsim._GridWorldCore):
         self.observation_space = Discrete(self.num_states)
         self.max_episode_steps = None if self._max_steps == 0 else self._max_steps
         self.spec = None
-
-    def render(self):
-        """An RGB array (H, W, 3) uint8 of the world and the path so far; None when render_mode is None."""
-        if self.render_mode is None:
-            return None
-        return self._render_rgb()
-
-    def close(self):
-        """Releases the renderer (an OSMesa context); the env can still be reset and stepped."""
-        self._close()
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<GridWorldEnv {self.width}x{self.height} rc={self.rc}>"

@@ -5,6 +5,7 @@ import os
 import numpy as np
 
 from . import _satsim
+from ._env import EnvLifecycle
 from ._toml import overrides
 from .spaces import Box, Discrete
 
@@ -25,7 +26,7 @@ def _segment_args(segment):
     raise ValueError(f"segment must be 'training' or ('subject', i, 'haptic' | 'passive'), got {segment!r}")
 
 
-class PedalEnv(_satsim._PedalEnvCore):
+class PedalEnv(EnvLifecycle, _satsim._PedalEnvCore):
     """One car-following segment of ``satsim run`` (sim/car/pedal_env.h), one learner decision per step.
 
     ``PedalEnv(scenario, set=None, segment="training", render_mode=None)``
@@ -90,27 +91,6 @@ class PedalEnv(_satsim._PedalEnvCore):
         low[5], high[5] = 0.0, 1.0  # pedal position
         self.observation_space = Box(low, high, dtype=np.float64)
         self.spec = None
-
-    def render(self):
-        """An RGB array (H, W, 3) uint8 of the current scene; None when render_mode is None."""
-        if self.render_mode is None:
-            return None
-        return self._render_rgb()
-
-    def close(self):
-        """Releases the renderer (an OSMesa context); the env can still be reset and stepped."""
-        self._close()
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<PedalEnv {self.label}, {self.duration_s:g} s>"

@@ -6,10 +6,14 @@
 #include <cstdint>
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 namespace satsim::learner {
 struct LearnerParams;
+}
+namespace satsim::render {
+struct Image;
 }
 
 namespace satsim::python {
@@ -28,6 +32,10 @@ pybind11::handle reset_needed_type();
 // A seed from Python: an int in [0, 2**64) (numpy integers too). TypeError for other types,
 // ValueError out of range; `what` names the argument in the message.
 std::uint64_t seed_from_python(pybind11::handle value, const char* what);
+
+// A rendered picture as the (height, width, 3) uint8 RGB array of an env's render()
+// (image_array.cpp): the alpha channel dropped.
+pybind11::array_t<std::uint8_t> rgb_array(const render::Image& image);
 
 // The learner.* keys of a scenario as a dict of learner keyword arguments (learner_binding.cpp).
 pybind11::dict learner_params_dict(const learner::LearnerParams& p);

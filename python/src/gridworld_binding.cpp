@@ -179,13 +179,7 @@ class GridWorldCore {
     render::GridPictureOptions opt = runner::picture_options(map);
     opt.title_px = 0;
     const render::Image img = render::render_gridworld(*renderer_, pic, opt);
-    py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(img.height_px), static_cast<py::ssize_t>(img.width_px),
-                                   static_cast<py::ssize_t>(3)});
-    std::uint8_t* dst = out.mutable_data();
-    const std::size_t pixels = static_cast<std::size_t>(img.width_px) * static_cast<std::size_t>(img.height_px);
-    for (std::size_t i = 0; i < pixels; ++i)
-      for (std::size_t c = 0; c < 3; ++c) dst[3 * i + c] = img.rgba[4 * i + c];
-    return out;
+    return rgb_array(img);
   }
 
   void close() { renderer_.reset(); }

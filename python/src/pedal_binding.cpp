@@ -177,13 +177,7 @@ class PedalEnvCore {
     }
     if (!renderer_) renderer_ = std::make_unique<render::Renderer>(opt.width_px, opt.height_px);
     const render::Image img = render::render_snapshot(*renderer_, rec, opt);
-    py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(img.height_px), static_cast<py::ssize_t>(img.width_px),
-                                   static_cast<py::ssize_t>(3)});
-    std::uint8_t* dst = out.mutable_data();
-    const std::size_t pixels = static_cast<std::size_t>(img.width_px) * static_cast<std::size_t>(img.height_px);
-    for (std::size_t i = 0; i < pixels; ++i)
-      for (std::size_t c = 0; c < 3; ++c) dst[3 * i + c] = img.rgba[4 * i + c];
-    return out;
+    return rgb_array(img);
   }
 
   void close() { renderer_.reset(); }
