@@ -11,6 +11,7 @@
 // terminal), which the satisficing learner reuses for its next explore at s'.
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/rng.h"
 #include "learner/learner_params.h"
@@ -39,6 +40,12 @@ inline Tables gain_loss_tables(std::uint32_t num_states, std::uint32_t num_actio
   return Tables(num_states, num_actions, TableKind::GainLoss, params.initial_value);
 }
 
+// max(0, r) and max(0, -r) of (2) and (3), except that a NaN reward stays NaN: std::max
+// alone returns the 0, the NaN is learned as "no reward", and the finite guard that names
+// the bad entry never fires.
+inline double reward_part(double reward) { return std::isnan(reward) ? reward : std::max(0.0, reward); }
+inline double penalty_part(double reward) { return std::isnan(reward) ? reward : std::max(0.0, -reward); }
+
 inline ActionMask update_gain_loss(Tables& tables, const GainLossStep& step, StateId s, ActionId a, double reward,
                              StateId next, bool next_is_terminal, Rng& rng) {
   double future_g = 0.0, future_l = 0.0;
@@ -53,8 +60,8 @@ inline ActionMask update_gain_loss(Tables& tables, const GainLossStep& step, Sta
   }
   double& g = tables.g(s, a);
   double& l = tables.l(s, a);
-  g = flush_tiny((1.0 - step.alpha) * g + step.alpha * (std::max(0.0, reward) + step.gamma * future_g));
-  l = flush_tiny((1.0 - step.alpha) * l + step.alpha * (std::max(0.0, -reward) + step.gamma * future_l));
+  g = flush_tiny((1.0 - step.alpha) * g + step.alpha * (reward_part(reward) + step.gamma * future_g));
+  l = flush_tiny((1.0 - step.alpha) * l + step.alpha * (penalty_part(reward) + step.gamma * future_l));
   if (step.tremble > 0.0)
     for (double& l_value : tables.l_row(s)) l_value += step.tremble * rng.uniform01();
   return next_set;

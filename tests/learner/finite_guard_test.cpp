@@ -55,12 +55,11 @@ TEST(FiniteGuard, InfiniteRewardIsReportedInQ) {
   EXPECT_EQ(message_after_update(learner, 1, 1, -kInf), "epoch 7: table Q at state 1, action 1 is -inf");
 }
 
-TEST(FiniteGuard, NanRewardReachesNeitherGNorL) {
-  // (2)-(3) take max(0, r) and max(0, -r); std::max(0.0, NaN) is 0, so a NaN reward is
-  // "no gain, no loss" for a G/L learner and its tables stay finite.
+TEST(FiniteGuard, NanRewardIsReportedInG) {
+  // (2)-(3) take max(0, r) and max(0, -r), but a NaN reward stays NaN (std::max(0.0, NaN)
+  // alone would be 0, "no gain, no loss", and the bad reward would go unseen).
   SatisficingLearner learner(2, 3, no_tremble());
-  EXPECT_EQ(message_after_update(learner, 0, 1, kNan), "");
-  EXPECT_DOUBLE_EQ(learner.tables().g(0, 1), learner.tables().l(0, 1));
+  EXPECT_EQ(message_after_update(learner, 0, 1, kNan), "epoch 7: table G at state 0, action 1 is nan");
 }
 
 TEST(FiniteGuard, FiniteUpdateNeverBuildsTheMessage) {

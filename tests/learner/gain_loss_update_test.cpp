@@ -148,5 +148,23 @@ TEST(GainLossUpdate, RewardRichLockIn_OneUnrewardedTryLeavesOnlyTheTriedAction) 
   EXPECT_EQ(t.l(0, 0), 1.0);
 }
 
+TEST(GainLossUpdate, ANanRewardReachesBothTablesSoTheFiniteGuardSeesIt) {
+  // std::max(0.0, NaN) is 0.0: before, a NaN reward was learned as no reward and no
+  // penalty, G = 0.5 * 1 + 0.5 * 0.95 * 2 = 1.45, and the finite guard never fired.
+  Tables t = hand_worked_tables();
+  Rng rng(1);
+  update_gain_loss(t, kNoTremble, 0, 1, std::nan(""), 1, false, rng);
+  EXPECT_TRUE(std::isnan(t.g(0, 1)));
+  EXPECT_TRUE(std::isnan(t.l(0, 1)));
+  EXPECT_EQ(t.g(0, 0), 1.0);  // only the updated entry
+}
+
+TEST(GainLossUpdate, RewardAndPenaltyPartsAreMaxWithZeroForEveryOtherNumber) {
+  for (double r : {-HUGE_VAL, -2.5, -1.0, -0.0, 0.0, 1e-300, 1.0, 7.0, HUGE_VAL}) {
+    EXPECT_EQ(reward_part(r), std::max(0.0, r)) << r;
+    EXPECT_EQ(penalty_part(r), std::max(0.0, -r)) << r;
+  }
+}
+
 }  // namespace
 }  // namespace satsim::learner
