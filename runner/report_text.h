@@ -1,6 +1,7 @@
 #pragma once
 // Text helpers shared by the sweep tables (results.csv, report.md) of both modes, so
-// that a gridworld and a car-following report quote and round numbers the same way.
+// that a gridworld and a car-following report round numbers the same way (CSV quoting:
+// csv_field of core/csv.h).
 
 #include <algorithm>
 #include <cmath>
@@ -10,15 +11,6 @@
 #include <string>
 
 namespace satsim::runner {
-
-// A CSV field: as it is, or in double quotes (inner quotes doubled) when it holds a
-// comma, a quote or a newline (RFC 4180).
-inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 // A number in a report table, fixed-point with `significant` significant digits and
 // trailing zeros dropped, as %g prints it between 1e-4 and 10^significant, but without

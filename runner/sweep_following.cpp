@@ -17,6 +17,7 @@
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/rng.h"
 #include "runner/following_outputs.h"
 #include "runner/gridworld_outputs.h"
@@ -57,7 +58,7 @@ RunMetrics read_metrics(const std::filesystem::path& run_dir) {
   RunMetrics out;
   for (const auto& f : rows.front()) {
     if (!out.value.empty()) out.row += ',';
-    out.row += f;
+    out.row += csv_field(f);
     if (f.empty()) {
       out.value.emplace_back();
       continue;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/csv.h"
 #include "core/input_error.h"
 #include "runner/converged_to.h"
 #include "runner/statistics.h"
@@ -88,7 +89,7 @@ SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)
         if (plan.axes[a] != "seed") (csv += ',') += csv_field(run.values[a]);
-      for (const auto& f : row) (csv += ',') += f;
+      for (const auto& f : row) (csv += ',') += csv_field(f);  // as read: quoted again if it was
       csv += "\n";
     }
     std::string config_key, group_key, arm_extra;

@@ -6,21 +6,11 @@
 #include <cstdint>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/input_error.h"
 
 namespace satsim::runner {
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',')
-      out.emplace_back();
-    else
-      out.back() += c;
-  }
-  return out;
-}
 
 AlgorithmResult& result_for(std::vector<AlgorithmResult>& rs, const CsvRow& row, const std::filesystem::path& path) {
   const learner::Algorithm a = csv_algorithm(row, 0, path);
@@ -72,28 +62,21 @@ std::vector<CsvRow> read_csv_rows(const std::filesystem::path& path, std::size_t
 
 std::vector<CsvRow> parse_csv_rows(std::string_view text, const std::filesystem::path& path, std::size_t columns) {
   std::vector<CsvRow> rows;
-  std::size_t pos = 0;
-  int line = 0;
-  while (pos < text.size()) {
-    const auto end = text.find('\n', pos);
-    const std::string l(text.substr(pos, end == std::string::npos ? std::string::npos : end - pos));
-    pos = end == std::string::npos ? text.size() : end + 1;
-    ++line;
-    auto fields = split(l);
-    if (l.find('"') != std::string::npos)
-      throw InputError({path.string(), line, static_cast<int>(l.find('"')) + 1}, "",
-                       "a quoted field; satsim writes plain fields only");
-    if (fields.size() != columns)
-      throw InputError({path.string(), line, 1}, "", "expected " + std::to_string(columns) + " columns, found " +
-                                                         std::to_string(fields.size()));
-    if (line > 1) {
-      CsvRow row;
-      row.assign(std::make_move_iterator(fields.begin()), std::make_move_iterator(fields.end()));
-      row.line = line;
-      rows.push_back(std::move(row));
+  CsvReader reader(text, path.string());
+  CsvRecord record;
+  bool header = true;
+  while (reader.next(record)) {
+    require_csv_columns(record, columns, reader.file());
+    if (header) {  // checked by its field count only: the columns are the writer's
+      header = false;
+      continue;
     }
+    CsvRow row;
+    for (auto& field : record.fields) row.push_back(std::move(field.text));
+    row.line = record.line;
+    rows.push_back(std::move(row));
   }
-  if (line == 0) throw InputError({path.string(), 1, 0}, "", "empty file: expected a header row");
+  if (header) throw InputError({path.string(), 1, 0}, "", "empty file: expected a header row");
   return rows;
 }
 

@@ -29,9 +29,9 @@ struct CsvRow : std::vector<std::string> {
   int line = 0;
 };
 
-// The data rows of a CSV file with `columns` plain (unquoted) fields a row, the header
-// checked by its field count. Throws InputError located at the bad line (a wrong field
-// count, a quoted field: satsim writes none).
+// The data rows of a CSV file (core/csv.h) with `columns` fields a row, the header checked
+// by its field count. Throws InputError located at the bad line (a wrong field count,
+// malformed quoting).
 std::vector<CsvRow> read_csv_rows(const std::filesystem::path& path, std::size_t columns);
 // The same from text (`path` names it in errors).
 std::vector<CsvRow> parse_csv_rows(std::string_view text, const std::filesystem::path& path, std::size_t columns);

@@ -126,8 +126,10 @@ TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
   EXPECT_EQ(error_of([&] { csv_algorithm(rows[0], 0, f); }), p + ":2: algorithm: unknown algorithm 'sarsa'");
   write("satisficing,0,6,8,9.5,0.25\n");
   EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":2:1: expected 7 columns, found 6");
-  write("\"satisficing\",0,6,8,9.5,0.25,120\n");
-  EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":2:1: a quoted field; satsim writes plain fields only");
+  write("\"satisficing\",0,6,8,9.5,0.25,120\n");  // RFC 4180 quoting (core/csv.h), as csv_field writes it
+  EXPECT_EQ(read_csv_rows(f, 7).at(0).at(0), "satisficing");
+  write("\"satisficing,0,6,8,9.5,0.25,120\n");
+  EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":2:1: unterminated quoted field");
   write_file_atomic(f, "");
   EXPECT_EQ(error_of([&] { read_csv_rows(f, 7); }), p + ":1: empty file: expected a header row");
 }
