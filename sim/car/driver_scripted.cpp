@@ -7,17 +7,12 @@
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/input_error.h"
 
 namespace satsim::car {
 
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
 
 // Index of the segment [i, i+1] holding t, for a trace with at least two points.
 template <typename Points>
@@ -33,55 +28,45 @@ std::size_t segment_of(const Points& points, double t) {
 std::vector<PedalTracePoint> parse_pedal_trace_csv(std::string_view text, const std::string& file) {
   static constexpr const char* kNames[] = {"time_s", "pedal_position", "brake"};
   std::vector<PedalTracePoint> trace;
-  std::size_t pos = 0;
-  int line = 0;
+  CsvReader reader(text, file, {.trim_blanks = true, .skip_comments = true});
+  CsvRecord row;
   bool header_allowed = true;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view raw = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line;
-    const std::string_view row = trim(raw);
-    if (row.empty() || row.front() == '#') continue;
-    if (header_allowed && (row == "time_s,pedal_position" || row == "time_s,pedal_position,brake")) {
+  while (reader.next(row)) {
+    if (header_allowed &&
+        (row.equals({"time_s", "pedal_position"}) || row.equals({"time_s", "pedal_position", "brake"}))) {
       header_allowed = false;
       continue;
     }
     header_allowed = false;
     double values[3] = {0.0, 0.0, 0.0};
-    std::size_t start = 0;
-    int count = 0;
-    while (true) {
-      std::size_t stop = row.find(',', start);
-      if (stop == std::string_view::npos) stop = row.size();
-      const int column = static_cast<int>(row.data() - raw.data() + start) + 1;
-      if (count == 3) throw InputError({file, line, column}, "row", "more than 3 fields (time_s,pedal_position[,brake])");
-      const std::string_view field = trim(row.substr(start, stop - start));
+    for (std::size_t count = 0; count < row.size(); ++count) {
+      const CsvField& f = row.fields[count];
+      // The first field is located where its text starts, the others just after their comma.
+      const InputLocation at{file, f.line, count == 0 ? f.text_column : f.column};
+      if (count == 3) throw InputError(at, "row", "more than 3 fields (time_s,pedal_position[,brake])");
+      const std::string& field = f.text;
       const char* last = field.data() + field.size();
       auto res = std::from_chars(field.data(), last, values[count]);
       if (field.empty() || res.ec != std::errc() || res.ptr != last) {
-        throw InputError({file, line, column}, kNames[count], "not a number: \"" + std::string(field) + "\"");
+        throw InputError(at, kNames[count], "not a number: \"" + field + "\"");
       }
       if (count == 0 && !std::isfinite(values[0])) {
-        throw InputError({file, line, column}, kNames[0], "must be finite, got " + std::string(field));
+        throw InputError(at, kNames[0], "must be finite, got " + field);
       }
       if (count > 0 && !(values[count] >= 0.0 && values[count] <= 1.0)) {
-        throw InputError({file, line, column}, kNames[count], "must be in [0, 1], got " + std::string(field));
+        throw InputError(at, kNames[count], "must be in [0, 1], got " + field);
       }
       if (count == 0 && !trace.empty() && !(values[0] > trace.back().time_s)) {
-        throw InputError({file, line, column}, kNames[0], "times must increase");
+        throw InputError(at, kNames[0], "times must increase");
       }
-      ++count;
-      if (stop == row.size()) break;
-      start = stop + 1;
     }
-    if (count < 2) {
-      throw InputError({file, line, static_cast<int>(raw.size()) + 1}, kNames[1], "missing field (time_s,pedal_position[,brake])");
+    if (row.size() < 2) {
+      throw InputError({file, row.fields.back().line, row.end_column}, kNames[1],
+                       "missing field (time_s,pedal_position[,brake])");
     }
     trace.push_back({values[0], values[1], values[2]});
   }
-  if (trace.empty()) throw InputError({file, line, 0}, "trace", "no samples");
+  if (trace.empty()) throw InputError({file, reader.lines_read(), 0}, "trace", "no samples");
   return trace;
 }
 

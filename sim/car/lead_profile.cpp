@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/input_error.h"
 
 namespace satsim::car {
@@ -158,43 +159,34 @@ LeadProfile LeadProfile::recorded_trace(const std::filesystem::path& csv_path) {
 
 LeadProfile LeadProfile::parse_trace(std::string_view csv_text, const std::string& file_name) {
   std::vector<SpeedKnot> knots;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < csv_text.size()) {
-    const std::size_t end = std::min(csv_text.find('\n', pos), csv_text.size());
-    const std::string_view raw = csv_text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    const std::string_view line = trim(raw);
-    if (line.empty() || line.front() == '#') continue;
-    const std::size_t comma = raw.find(',');
-    if (comma == std::string_view::npos || raw.find(',', comma + 1) != std::string_view::npos) {
-      throw InputError({file_name, line_no, 0}, "",
-                       "expected 2 comma-separated fields (time_s,speed_mps), got \"" + std::string(line) + "\"");
+  CsvReader reader(csv_text, file_name, {.trim_blanks = true, .skip_comments = true});
+  CsvRecord row;
+  while (reader.next(row)) {
+    if (row.size() != 2) {
+      throw InputError({file_name, row.line, 0}, "",
+                       "expected 2 comma-separated fields (time_s,speed_mps), got \"" + std::string(trim(row.text)) +
+                           "\"");
     }
-    const std::string_view f_time = trim(raw.substr(0, comma));
-    const std::string_view f_speed = trim(raw.substr(comma + 1));
-    if (knots.empty() && line_no == 1 && f_time == "time_s" && f_speed == "speed_mps") continue;  // header
-    const std::string_view fields[2] = {f_time, f_speed};
+    if (knots.empty() && row.line == 1 && row.equals({"time_s", "speed_mps"})) continue;  // header
     const char* names[2] = {"time_s", "speed_mps"};
     double values[2] = {0.0, 0.0};
     for (int k = 0; k < 2; ++k) {
-      const std::string_view f = fields[k];
-      const int column = static_cast<int>(f.data() - raw.data()) + 1;
-      const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), values[k]);
-      if (f.empty() || ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(values[k])) {
-        throw InputError({file_name, line_no, column}, names[k], "not a finite number: \"" + std::string(f) + "\"");
+      const CsvField& f = row.fields[k];
+      const char* last = f.text.data() + f.text.size();
+      const auto [ptr, ec] = std::from_chars(f.text.data(), last, values[k]);
+      if (f.text.empty() || ec != std::errc() || ptr != last || !std::isfinite(values[k])) {
+        throw InputError({file_name, f.line, f.text_column}, names[k], "not a finite number: \"" + f.text + "\"");
       }
     }
-    const int speed_column = static_cast<int>(f_speed.data() - raw.data()) + 1;
-    const int time_column = static_cast<int>(f_time.data() - raw.data()) + 1;
+    const CsvField& f_time = row.fields[0];
+    const CsvField& f_speed = row.fields[1];
     if (values[1] < 0.0) {
-      throw InputError({file_name, line_no, speed_column}, "speed_mps",
-                       "must be >= 0, got " + std::string(f_speed));
+      throw InputError({file_name, f_speed.line, f_speed.text_column}, "speed_mps",
+                       "must be >= 0, got " + f_speed.text);
     }
     if (!knots.empty() && values[0] <= knots.back().time_s) {
-      throw InputError({file_name, line_no, time_column}, "time_s",
-                       "must increase, got " + std::string(f_time) + " after " + shortest(knots.back().time_s));
+      throw InputError({file_name, f_time.line, f_time.text_column}, "time_s",
+                       "must increase, got " + f_time.text + " after " + shortest(knots.back().time_s));
     }
     knots.push_back({values[0], values[1]});
   }

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/input_error.h"
 
 namespace satsim::car {
@@ -69,37 +70,29 @@ void write_step_csv(const std::filesystem::path& path, std::span<const StepRecor
 
 std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string& file) {
   std::vector<StepRecord> records;
-  const std::string header = step_csv_header();
-  std::size_t pos = 0;
-  int line = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view row = text.substr(pos, end - pos);
-    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
-    pos = end + 1;
-    ++line;
-    if (line == 1) {
-      if (row != std::string_view(header).substr(0, header.size() - 1)) {
-        throw InputError({file, 1, 1}, "header", "expected the step-log header \"" +
-                                                     header.substr(0, header.size() - 1) + "\"");
-      }
-      continue;
-    }
-    if (row.empty() && pos >= text.size()) break;  // final newline
+  CsvReader reader(text, file);
+  CsvRecord row;
+  if (!reader.next(row)) throw InputError({file, 1, 1}, "header", "empty step log");
+  bool header_ok = row.size() == kStepRecordColumns.size();
+  for (std::size_t i = 0; header_ok && i < row.size(); ++i) header_ok = row[i] == kStepRecordColumns[i];
+  if (!header_ok) {
+    const std::string header = step_csv_header();
+    throw InputError({file, 1, 1}, "header", "expected the step-log header \"" +
+                                                 header.substr(0, header.size() - 1) + "\"");
+  }
+  while (reader.next(row)) {
+    // One empty line at the end is a final newline, not a row.
+    if (row.size() == 1 && row[0].empty() && !row.fields[0].quoted && reader.at_end()) break;
     StepRecord r;
-    std::size_t start = 0;
     for (std::size_t i = 0; i < std::size(kFields); ++i) {
       const std::string key(kStepRecordColumns[i]);
-      if (start > row.size()) {
-        throw InputError({file, line, static_cast<int>(row.size()) + 1}, key,
+      if (i >= row.size()) {
+        throw InputError({file, row.fields.back().line, row.end_column}, key,
                          "missing field: a row has " + std::to_string(std::size(kFields)) + " fields");
       }
-      std::size_t stop = row.find(',', start);
-      if (stop == std::string_view::npos) stop = row.size();
-      const char* first = row.data() + start;
-      const char* last = row.data() + stop;
-      const InputLocation where{file, line, static_cast<int>(start) + 1};
+      const CsvField& field = row.fields[i];
+      const char* first = field.text.data();
+      const char* last = first + field.text.size();
       std::from_chars_result res{};
       if (const auto* d = std::get_if<double StepRecord::*>(&kFields[i])) {
         res = std::from_chars(first, last, r.**d);
@@ -107,17 +100,16 @@ std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string&
         res = std::from_chars(first, last, r.*std::get<1>(kFields[i]));
       }
       if (res.ec != std::errc() || res.ptr != last || first == last) {
-        throw InputError(where, key, "not a number: \"" + std::string(first, last) + "\"");
+        throw InputError({file, field.line, field.column}, key, "not a number: \"" + field.text + "\"");
       }
-      start = stop + 1;
     }
-    if (start <= row.size()) {
-      throw InputError({file, line, static_cast<int>(start)}, "row",
+    if (row.size() > std::size(kFields)) {
+      const CsvField& extra = row.fields[std::size(kFields)];
+      throw InputError({file, extra.line, extra.column - 1}, "row",  // at the comma that starts it
                        "extra fields: a row has " + std::to_string(std::size(kFields)) + " fields");
     }
     records.push_back(r);
   }
-  if (line == 0) throw InputError({file, 1, 1}, "header", "empty step log");
   return records;
 }
 

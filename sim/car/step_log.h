@@ -23,9 +23,9 @@ void append_step_csv_row(const StepRecord& r, std::string& out);
 std::string format_step_csv(std::span<const StepRecord> records);
 void write_step_csv(const std::filesystem::path& path, std::span<const StepRecord> records);
 
-// Parses a log. Throws satsim::InputError("file:line:col: column: message") on a wrong
-// header, a wrong field count, or a field that is not a number (integers for the integer
-// columns). `file` names the source in errors.
+// Parses a log (CSV as core/csv.h reads it). Throws satsim::InputError("file:line:col:
+// column: message") on a wrong header, a wrong field count, malformed quoting, or a field
+// that is not a number (integers for the integer columns). `file` names the source in errors.
 std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string& file);
 std::vector<StepRecord> read_step_csv(const std::filesystem::path& path);
 
