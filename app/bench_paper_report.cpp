@@ -12,6 +12,7 @@
 
 #include "config/gridworld_scenario.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/output_set.h"
 #include "runner/report_text.h"
@@ -201,8 +202,8 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
       for (const auto& res : by_rc[rc])
         for (const auto& c : res.curve)
           curves += rc_tag(rc) + "," + std::string(learner::algorithm_name(res.algorithm)) + "," +
-                    std::to_string(c.epoch) + "," + runner::csv_number(c.path_length_mean) + "," +
-                    runner::csv_number(c.collisions_mean) + "," + runner::csv_number(c.collisions_ci95) + "\n";
+                    std::to_string(c.epoch) + "," + shortest_number(c.path_length_mean) + "," +
+                    shortest_number(c.collisions_mean) + "," + shortest_number(c.collisions_ci95) + "\n";
       const char* names[] = {"satisficing", "softmax", "greedy", "normalized_softmax"};
       for (const char* name : names) {
         const bool used = std::string(name) == "satisficing" ||
@@ -228,7 +229,7 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
             const double ci = metric == 0 ? res->steady_path_length_ci95 : res->steady_collisions_ci95;
             md << " | " << report_number(paper, kDigits) << " | " << with_interval(ours, ci);
             table += std::string(metric == 0 ? "path_length" : "collisions") + "," + row.algorithm + "," +
-                     rc_tag(kRc42[i]) + "," + report_number(paper, 6) + "," + runner::csv_number(ours) + "," +
+                     rc_tag(kRc42[i]) + "," + report_number(paper, 6) + "," + shortest_number(ours) + "," +
                      std::to_string(res->worlds.front().convergence_epoch) + "\n";
           }
           md << " |\n";
@@ -312,9 +313,9 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
           }
           const auto ps = runner::summarize(p), cs = runner::summarize(c), vs = runner::summarize(conv);
           table += rc_tag(rc) + "," + std::to_string(n) + "," + std::string(learner::algorithm_name(a->algorithm)) +
-                   "," + runner::csv_number(ps.mean) + "," + runner::csv_number(ps.sd) + "," +
-                   runner::csv_number(cs.mean) + "," + runner::csv_number(cs.sd) + "," +
-                   runner::csv_number(vs.mean) + "," + runner::csv_number(vs.sd) + "," +
+                   "," + shortest_number(ps.mean) + "," + shortest_number(ps.sd) + "," +
+                   shortest_number(cs.mean) + "," + shortest_number(cs.sd) + "," +
+                   shortest_number(vs.mean) + "," + shortest_number(vs.sd) + "," +
                    std::to_string(conv.size()) + "\n";
         }
     files.add("section4_3_density.csv", table);

@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 #include "runner/episode_pictures.h"
 #include "runner/output_set.h"
 #include "sim/car/step_log.h"
@@ -26,12 +27,6 @@ namespace {
 // A log's length alone costs little: 10^6 rows with 1806 pictures drew in 31 s, most of it
 // the pictures (resizing thumbnails, PNG), the parse and checks about a second.
 constexpr double kMaxPictures = 10000;
-
-std::string number_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // A log the renderer can draw: at least one step, every value one a simulation can log
 // (sim/car/step_log_check.h), times strictly increasing.
@@ -53,16 +48,17 @@ void check_picture_count(const std::vector<car::StepRecord>& records, const std:
   const double periodic = options.every_s > 0 ? std::floor(last / options.every_s) + 1 : 0;
   if (periodic > kMaxPictures)
     throw InputError({"<command line>", 0, 0}, "--every",
-                     "a snapshot every " + number_text(options.every_s) + " s up to the " + number_text(last) +
-                         " s of " + file + " is " + number_text(periodic) + " snapshots; at most " +
-                         number_text(kMaxPictures) + " (our choice)");
+                     "a snapshot every " + significant_number(options.every_s, 6) + " s up to the " +
+                         significant_number(last, 6) + " s of " + file + " is " + significant_number(periodic, 6) +
+                         " snapshots; at most " + significant_number(kMaxPictures, 6) + " (our choice)");
   const double filmstrips = std::floor(last / episode.segment_s) - std::floor(first / episode.segment_s) + 1;
   const double pictures = static_cast<double>(render::plan_snapshots(records, episode).size()) + filmstrips;
   if (pictures > kMaxPictures)
     throw InputError({file, 0, 0}, "time_s",
-                     "the log's " + number_text(last - first) + " s would be " + number_text(pictures) +
-                         " pictures with --every " + number_text(options.every_s) + "; at most " +
-                         number_text(kMaxPictures) + " (our choice): render a part of it or a larger --every");
+                     "the log's " + significant_number(last - first, 6) + " s would be " +
+                         significant_number(pictures, 6) + " pictures with --every " +
+                         significant_number(options.every_s, 6) + "; at most " + significant_number(kMaxPictures, 6) +
+                         " (our choice): render a part of it or a larger --every");
 }
 
 }  // namespace

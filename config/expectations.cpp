@@ -5,15 +5,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/number_text.h"
+
 namespace satsim::config {
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream ss;
-  ss.precision(12);
-  ss << v;
-  return ss.str();
-}
 
 // "a", "b" -> "a.b".
 std::string join(const std::string& prefix, const std::string& key) {
@@ -58,7 +53,7 @@ MetricBand read_band(Section& b, const std::string& metric) {
   if (band.equals && (band.min || band.max)) b.fail("equals", "give equals or min/max, not both");
   if (b.has("tolerance") && !band.equals) b.fail("tolerance", "applies to equals only");
   if (band.min && band.max && *band.min > *band.max)
-    b.fail("max", "must not be below min (" + number_text(*band.min) + ")");
+    b.fail("max", "must not be below min (" + significant_number(*band.min, 12) + ")");
   b.finish();
   return band;
 }

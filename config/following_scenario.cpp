@@ -3,21 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "config/resource_estimate.h"
 #include "core/atomic_file.h"
+#include "core/number_text.h"
 
 namespace satsim::config {
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream ss;
-  ss.precision(12);
-  ss << v;
-  return ss.str();
-}
 
 // Runs a model struct's own check (std::invalid_argument naming the field) and reports
 // it at the table that set the values.
@@ -614,8 +607,8 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
   s.expectations = read_expectations(doc, root);
   const double longest_s = std::max(s.phases.train_duration_s, s.phases.test_duration_s);
   if (s.lead.kind == LeadSpec::Kind::RandomBraking && s.lead.random_braking.horizon_s < longest_s)
-    root.fail("lead", "random_braking.horizon_s (" + number_text(s.lead.random_braking.horizon_s) +
-                          " s) must cover the longest segment (" + number_text(longest_s) + " s)");
+    root.fail("lead", "random_braking.horizon_s (" + significant_number(s.lead.random_braking.horizon_s, 12) +
+                          " s) must cover the longest segment (" + significant_number(longest_s, 12) + " s)");
   root.finish();
   check_following_resources(s, root);  // what validates must also fit when it runs
   return s;

@@ -9,6 +9,8 @@
 
 #include "sim/gridworld/grid_map.h"
 
+#include "core/number_text.h"
+
 namespace satsim::config {
 namespace {
 
@@ -18,12 +20,6 @@ std::string count_text(double v) {
     std::snprintf(buf, sizeof buf, "%.0f", v);
   else
     std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
-std::string real_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
@@ -184,7 +180,7 @@ void check_following_resources(const FollowingScenario& s, Section& root) {
         2.0 * std::min(r.subjects, s.phases.subjects) * (std::floor(s.phases.test_duration_s / r.every_s) + 1);
     if (snapshots > kMaxRenderedSnapshots)
       fail_at_first(root, {{"render", "every_s"}, {"simulation", "test_duration_s"}, {"render", "subjects"}},
-                    "a snapshot every " + real_text(r.every_s) + " s is about " + count_text(snapshots) +
+                    "a snapshot every " + significant_number(r.every_s, 6) + " s is about " + count_text(snapshots) +
                         " snapshots of the rendered segments; satsim draws at most " +
                         count_text(kMaxRenderedSnapshots) + " (our choice)");
   }

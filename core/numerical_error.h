@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/number_text.h"
+
 namespace satsim {
 
 class NumericalError : public std::runtime_error {
@@ -41,9 +43,7 @@ class NumericalError : public std::runtime_error {
 inline std::string value_text(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return significant_number(v, 17);
 }
 
 // "t = 312.467 s": simulated time to the millisecond.

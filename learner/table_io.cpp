@@ -4,7 +4,6 @@
 #include <charconv>
 #include <initializer_list>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 
 namespace satsim::learner {
 namespace {
@@ -21,12 +21,6 @@ std::string cat(std::initializer_list<std::string_view> parts) {
   std::string out;
   for (std::string_view part : parts) out.append(part);
   return out;
-}
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 // The LearnerParams fields in file order, with accessors shared by writer and reader.
@@ -141,7 +135,8 @@ void append_rows(std::string& out, char name, std::uint32_t num_states, std::uin
     out += name;
     out += ' ';
     out += std::to_string(s);
-    for (std::uint32_t a = 0; a < num_actions; ++a) out += ' ' + number_text(values[static_cast<std::size_t>(s) * num_actions + a]);
+    for (std::uint32_t a = 0; a < num_actions; ++a)
+      out += ' ' + significant_number(values[static_cast<std::size_t>(s) * num_actions + a], 17);
     out += '\n';
   }
 }
@@ -184,10 +179,10 @@ std::string format_tables(const TableFileHeader& header, const Tables& tables) {
   line("algorithm", algorithm_name(header.algorithm));
   line("states", std::to_string(tables.num_states()));
   line("actions", std::to_string(tables.num_actions()));
-  line("gamma", number_text(p.gamma));
+  line("gamma", significant_number(p.gamma, 17));
   line("alpha_kind", alpha_kind_name(p.alpha.kind));
-  line("alpha_constant", number_text(p.alpha.constant_alpha));
-  for (const auto& f : kDoubleFieldsAfterAlpha) line(f.key, number_text(p.*f.member));
+  line("alpha_constant", significant_number(p.alpha.constant_alpha, 17));
+  for (const auto& f : kDoubleFieldsAfterAlpha) line(f.key, significant_number(p.*f.member, 17));
   line("seed", std::to_string(header.seed));
   line("epochs_trained", std::to_string(header.epochs_trained));
   if (tables.kind() == TableKind::GainLoss) {

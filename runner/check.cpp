@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 #include "runner/following_experiment.h"
 #include "runner/following_outputs.h"
 #include "runner/gridworld_experiment.h"
@@ -23,13 +23,6 @@ namespace satsim::runner {
 namespace {
 
 constexpr const char* kUpdateHint = "run satsim check --update if the change is intended";
-
-std::string number_text(double v) {
-  std::ostringstream ss;
-  ss.precision(10);
-  ss << v;
-  return ss.str();
-}
 
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -198,7 +191,7 @@ std::vector<CheckRow> evaluate_bands(const std::vector<config::MetricBand>& band
       row.note = "summary.json has no metric '" + band.metric + "'";
     } else if (node->is_number() || node->is_boolean()) {
       const double v = node->is_boolean() ? (node->get<bool>() ? 1.0 : 0.0) : node->get<double>();
-      row.measured = number_text(v);
+      row.measured = significant_number(v, 10);
       row.status = band.contains(v) ? CheckStatus::Pass : CheckStatus::Fail;
       if (row.status == CheckStatus::Fail) row.note = "outside the band";
     } else {
@@ -366,7 +359,8 @@ std::string check_junit_xml(const std::vector<ScenarioCheck>& checks) {
     failures += f;
     errors += e;
     suites += "  <testsuite name=\"" + cls + "\" tests=\"" + std::to_string(t) + "\" failures=\"" + std::to_string(f) +
-              "\" errors=\"" + std::to_string(e) + "\" time=\"" + number_text(c.wall_seconds) + "\">\n" + cases +
+              "\" errors=\"" + std::to_string(e) + "\" time=\"" + significant_number(c.wall_seconds, 10) + "\">\n" +
+              cases +
               "  </testsuite>\n";
   }
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"satsim check\" tests=\"" +

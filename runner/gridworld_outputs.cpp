@@ -1,10 +1,11 @@
 #include "runner/gridworld_outputs.h"
 
-#include <charconv>
 #include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "core/number_text.h"
 
 #include "satsim/version.h"
 
@@ -16,12 +17,6 @@
 
 namespace satsim::runner {
 
-std::string csv_number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string curve_csv(const std::vector<AlgorithmResult>& results) {
   std::string out =
       "algorithm,epoch,path_length_mean,path_length_sd,path_length_ci95,collisions_mean,collisions_sd,"
@@ -29,11 +24,11 @@ std::string curve_csv(const std::vector<AlgorithmResult>& results) {
   for (const auto& r : results) {
     const std::string name(learner::algorithm_name(r.algorithm));
     for (const auto& c : r.curve) {
-      out += name + ',' + std::to_string(c.epoch) + ',' + csv_number(c.path_length_mean) + ',' +
-             csv_number(c.path_length_sd) + ',' + csv_number(c.path_length_ci95) + ',' +
-             csv_number(c.collisions_mean) + ',' + csv_number(c.collisions_sd) + ',' +
-             csv_number(c.collisions_ci95) + ',' + csv_number(c.reached_fraction) + ',' +
-             csv_number(c.exploration_set_mean) + '\n';
+      out += name + ',' + std::to_string(c.epoch) + ',' + shortest_number(c.path_length_mean) + ',' +
+             shortest_number(c.path_length_sd) + ',' + shortest_number(c.path_length_ci95) + ',' +
+             shortest_number(c.collisions_mean) + ',' + shortest_number(c.collisions_sd) + ',' +
+             shortest_number(c.collisions_ci95) + ',' + shortest_number(c.reached_fraction) + ',' +
+             shortest_number(c.exploration_set_mean) + '\n';
     }
   }
   return out;
@@ -45,8 +40,8 @@ std::string worlds_csv(const std::vector<AlgorithmResult>& results) {
     const std::string name(learner::algorithm_name(r.algorithm));
     for (const auto& w : r.worlds) {
       out += name + ',' + std::to_string(w.world) + ',' + std::to_string(w.obstacles) + ',' +
-             std::to_string(w.shortest_path) + ',' + csv_number(w.steady_path_length) + ',' +
-             csv_number(w.steady_collisions) + ',' + std::to_string(w.convergence_epoch) + '\n';
+             std::to_string(w.shortest_path) + ',' + shortest_number(w.steady_path_length) + ',' +
+             shortest_number(w.steady_collisions) + ',' + std::to_string(w.convergence_epoch) + '\n';
     }
   }
   return out;

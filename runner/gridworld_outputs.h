@@ -25,7 +25,4 @@ std::string gridworld_summary_json(const config::GridScenario& s, const std::vec
 // Every output of a finished gridworld run.
 OutputSet gridworld_outputs(const config::GridScenario& s, const std::vector<AlgorithmResult>& results);
 
-// Formats a number for CSV: shortest text that reads back to the same double.
-std::string csv_number(double v);
-
 }  // namespace satsim::runner

@@ -6,6 +6,7 @@
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
+#include "core/number_text.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/run_folder.h"
 #include "runner/sweep_eta.h"
@@ -20,7 +21,7 @@ std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
     for (const auto& w : r.worlds)
       out += std::string(learner::algorithm_name(r.algorithm)) + ',' + std::to_string(w.world) + ',' +
              std::to_string(w.obstacles) + ',' + std::to_string(w.shortest_path) + ',' +
-             csv_number(w.steady_path_length) + ',' + csv_number(w.steady_collisions) + ',' +
+             shortest_number(w.steady_path_length) + ',' + shortest_number(w.steady_collisions) + ',' +
              std::to_string(w.convergence_epoch) + '\n';
   return out;
 }
@@ -30,13 +31,13 @@ std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
   for (const char* column : kSweepAlgorithmsColumns) (out += out.empty() ? "" : ",") += column;
   out += '\n';
   for (const auto& r : results)
-    out += std::string(learner::algorithm_name(r.algorithm)) + ',' + csv_number(r.steady_path_length) + ',' +
-           csv_number(r.steady_collisions) + ',' + csv_number(r.steady_reached_fraction) + ',' +
-           csv_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
+    out += std::string(learner::algorithm_name(r.algorithm)) + ',' + shortest_number(r.steady_path_length) + ',' +
+           shortest_number(r.steady_collisions) + ',' + shortest_number(r.steady_reached_fraction) + ',' +
+           shortest_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
            std::to_string(r.worlds.size()) + ',' + std::to_string(r.env_steps) + ',' +
            std::to_string(r.capped_epochs) + ',' + std::to_string(r.test_trials) + ',' +
-           std::to_string(r.capped_test_trials) + ',' + csv_number(r.steady_path_length_ci95) + ',' +
-           csv_number(r.steady_collisions_ci95) + '\n';
+           std::to_string(r.capped_test_trials) + ',' + shortest_number(r.steady_path_length_ci95) + ',' +
+           shortest_number(r.steady_collisions_ci95) + '\n';
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "runner/sweep_file.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -10,6 +9,7 @@
 
 #include "config/toml_reader.h"
 #include "core/atomic_file.h"
+#include "core/number_text.h"
 
 namespace satsim::runner {
 namespace {
@@ -33,9 +33,7 @@ struct Reader {
 
 // Shortest text that reads back to `v`, kept a TOML float (1 -> "1.0").
 std::string float_text(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, r.ptr);
+  std::string s = shortest_number(v);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;
 }

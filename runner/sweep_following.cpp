@@ -18,6 +18,7 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
+#include "core/number_text.h"
 #include "core/rng.h"
 #include "runner/following_outputs.h"
 #include "runner/gridworld_outputs.h"
@@ -125,7 +126,7 @@ std::string sweep_following_csv(const std::string& summary_json) {
     else if (it->is_number_integer())
       row += std::to_string(it->get<std::int64_t>());
     else
-      row += csv_number(it->get<double>());
+      row += shortest_number(it->get<double>());
   }
   return metrics_header() + "\n" + row + "\n";
 }

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 
 namespace satsim::car {
 namespace {
@@ -33,13 +34,6 @@ void push_knot(std::vector<SpeedKnot>& knots, double time_s, double speed_mps) {
 
 // Linear speed change at a constant rate: the time it takes from `from` to `to`.
 double ramp_s(double from_mps, double to_mps, double rate_mps2) { return std::abs(to_mps - from_mps) / rate_mps2; }
-
-// Shortest text that reads back as the same double.
-std::string shortest(double x) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), x);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -186,7 +180,7 @@ LeadProfile LeadProfile::parse_trace(std::string_view csv_text, const std::strin
     }
     if (!knots.empty() && values[0] <= knots.back().time_s) {
       throw InputError({file_name, f_time.line, f_time.text_column}, "time_s",
-                       "must increase, got " + f_time.text + " after " + shortest(knots.back().time_s));
+                       "must increase, got " + f_time.text + " after " + shortest_number(knots.back().time_s));
     }
     knots.push_back({values[0], values[1]});
   }

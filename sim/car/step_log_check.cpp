@@ -1,20 +1,11 @@
 #include "sim/car/step_log_check.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/input_error.h"
+#include "core/number_text.h"
 
 namespace satsim::car {
-namespace {
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-}  // namespace
 
 void check_step_log(std::span<const StepRecord> records, const std::string& file) {
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -32,19 +23,21 @@ void check_step_log(std::span<const StepRecord> records, const std::string& file
                                 "headway_s",       "inverse_ttc_per_s", "pedal_position", "brake_pedal",
                                 "foot_force_N",    "haptic_force_N",  "reward"};
     for (std::size_t k = 0; k < std::size(reals); ++k)
-      if (!std::isfinite(reals[k])) fail(real_names[k], "must be a finite number, got " + number(reals[k]));
+      if (!std::isfinite(reals[k]))
+        fail(real_names[k], "must be a finite number, got " + significant_number(reals[k], 9));
     if (r.time_s < 0 || r.time_s > kMaxLogTime_s)
-      fail("time_s", "must be in [0, 1e6] s, got " + number(r.time_s));
+      fail("time_s", "must be in [0, 1e6] s, got " + significant_number(r.time_s, 9));
     for (std::size_t k = 0; k < std::size(reals); ++k)
       if (std::fabs(reals[k]) > kMaxLogMagnitude)
-        fail(real_names[k], "must be within +-1e9, got " + number(reals[k]));
+        fail(real_names[k], "must be within +-1e9, got " + significant_number(reals[k], 9));
     if (i > 0 && !(r.time_s > records[i - 1].time_s))
-      fail("time_s", "must be later than the row before (" + number(records[i - 1].time_s) + "), got " +
-                         number(r.time_s));
-    if (r.headway_s < 0) fail("headway_s", "must be >= 0, got " + number(r.headway_s));
+      fail("time_s", "must be later than the row before (" + significant_number(records[i - 1].time_s, 9) +
+                         "), got " + significant_number(r.time_s, 9));
+    if (r.headway_s < 0) fail("headway_s", "must be >= 0, got " + significant_number(r.headway_s, 9));
     if (r.pedal_position < 0 || r.pedal_position > 1)
-      fail("pedal_position", "must be in [0, 1], got " + number(r.pedal_position));
-    if (r.brake_pedal < 0 || r.brake_pedal > 1) fail("brake_pedal", "must be in [0, 1], got " + number(r.brake_pedal));
+      fail("pedal_position", "must be in [0, 1], got " + significant_number(r.pedal_position, 9));
+    if (r.brake_pedal < 0 || r.brake_pedal > 1)
+      fail("brake_pedal", "must be in [0, 1], got " + significant_number(r.brake_pedal, 9));
     auto integer_in = [&](std::string_view column, std::int32_t v, std::int32_t lo, std::int32_t hi) {
       if (v < lo || v > hi)
         fail(column, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));

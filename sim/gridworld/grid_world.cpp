@@ -1,19 +1,14 @@
 #include "sim/gridworld/grid_world.h"
 
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "core/number_text.h"
+
 namespace satsim::grid {
 namespace {
-
-std::string shortest_text(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 void check_map(const GridMap& m) {
   if (m.width < 1 || m.height < 1 || m.width * m.height < 2)
@@ -33,7 +28,7 @@ GridWorld::GridWorld(GridMap map, double rc, GridRewards rewards)
     : map_(std::move(map)), rc_(rc), slip_scale_(0.0), rewards_(rewards), reward_{}, table_{}, open_{} {
   check_map(map_);
   if (!(rc > 0.0 && rc <= 1.0))  // written so that NaN fails too
-    throw std::invalid_argument("GridWorld: rc must be in (0, 1], got " + shortest_text(rc));
+    throw std::invalid_argument("GridWorld: rc must be in (0, 1], got " + shortest_number(rc));
   if (!std::isfinite(rewards.goal) || !std::isfinite(rewards.collision) || !std::isfinite(rewards.step) ||
       !std::isfinite(rewards.hazard))
     throw std::invalid_argument("GridWorld: rewards must be finite");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/number_text.h"
 #include "core/rng.h"
 #include "runner/gridworld_outputs.h"
 #include "runner/sweep_following.h"
@@ -173,8 +174,8 @@ TEST(FollowingSweep, ThreeShardsMergedEqualTheUnshardedRunOnAnyThreadCount) {
   const SweepRun& r3 = t.plan.runs[3];
   const auto j = nlohmann::json::parse(read_file(one / "runs" / r3.id / "summary.json"));
   const std::string row3 = "3," + r3.id + ",1," + std::to_string(r3.seed) + ",\"[0, 5, 10]\"," +
-                           csv_number(j["danger_fraction_haptic"].get<double>()) + "," +
-                           csv_number(j["danger_fraction_passive"].get<double>()) + ",";
+                           shortest_number(j["danger_fraction_haptic"].get<double>()) + "," +
+                           shortest_number(j["danger_fraction_passive"].get<double>()) + ",";
   EXPECT_NE(csv.find("\n" + row3), std::string::npos) << csv;
   EXPECT_EQ(csv.find("real_time_factor"), std::string::npos);
   // Each configuration's two seeds, and the one comparison between them.
@@ -214,7 +215,7 @@ void write_hand_run(const fs::path& dir, const SweepRun& r, double haptic, const
                     "danger_fraction_haptic,danger_fraction_passive,danger_reduction,wilcoxon_p,subjects_better,"
                     "collisions_haptic,collisions_passive,workload_haptic,workload_passive,reversal_rate_haptic,"
                     "reversal_rate_passive,haptic_on_fraction,policy_force_states,train_penalised_decisions\n" +
-                        csv_number(haptic) + ",0.4," + reduction + ",1,1,0,0,1,1,1,1,0.5,7,9\n");
+                        shortest_number(haptic) + ",0.4," + reduction + ",1,1,0,0,1,1,1,1,0.5,7,9\n");
   write_file_atomic(d / "done", "x");
 }
 
