@@ -26,7 +26,7 @@
 
 namespace satsim::runner {
 
-inline constexpr int kPaperDefaultLearners = 50;  // finishes within 20 minutes on 2 cores
+inline constexpr int kPaperDefaultLearners = 10;  // minutes on 2 cores on the paper's protocol (README, benchmarks)
 inline constexpr int kPaperDefaultEpochs = 20000;
 inline constexpr int kPaperWorldsPerDensity = 10;
 inline constexpr int kPaperLearnersPerMemberDivisor = 5;  // the family: learners / 5 a member, at least 2

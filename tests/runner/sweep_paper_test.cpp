@@ -42,7 +42,7 @@ TEST(SweepPaper, TheDefaultScaleIsTheShippedFilesAsTheyAre) {
   EXPECT_EQ(p42.runs.size() + p43.runs.size(), 40u);  // 3 rc x 4 algorithms + 2 rc x 7 densities x 2 algorithms
   EXPECT_EQ(p43.runs[27].seed, 4300u);
   const auto s43 = load_sweep_scenarios(sweeps[1].spec, p43);
-  EXPECT_EQ(s43[27].experiment.learners, 5);  // 50 a density over 10 worlds
+  EXPECT_EQ(s43[27].experiment.learners, 1);  // 10 a density over 10 worlds
   EXPECT_EQ(s43[27].worlds, 10);
   EXPECT_EQ(s43[27].random.obstacles, 65);
   EXPECT_EQ(s43[27].experiment.epochs, 20000);
