@@ -11,12 +11,14 @@ target_link_libraries(satsim_runner PUBLIC satsim_config satsim_learner satsim_g
 target_sources(satsim_runner PRIVATE gridworld_replay.cpp gridworld_pictures.cpp gridworld_figures.cpp
   gridworld_report.cpp episode_pictures.cpp following_figures.cpp following_report.cpp)
 target_link_libraries(satsim_runner PUBLIC satsim_render)
-# Car-following sweeps: their runs, metrics and report, on the sweep worker pool.
-target_sources(satsim_runner PRIVATE sweep_pool.cpp sweep_following.cpp)
+# The one worker pool of every parallel loop (runner/worker_pool.h).
+target_sources(satsim_runner PRIVATE worker_pool.cpp)
+# Car-following sweeps: their runs, metrics and report, on the worker pool.
+target_sources(satsim_runner PRIVATE sweep_following.cpp)
 # satsim check: expectations of scenario files against their runs.
 target_sources(satsim_runner PRIVATE check.cpp)
 # Sweeps: sweep files, expansion and plan, resumable execution, merge and report, cluster scripts.
-target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_execution.cpp sweep_eta.cpp sweep_merge.cpp sweep_emit.cpp
+target_sources(satsim_runner PRIVATE sweep_file.cpp sweep_plan.cpp sweep_jobs.cpp sweep_execution.cpp sweep_eta.cpp sweep_merge.cpp sweep_emit.cpp
   sweep_results.cpp sweep_paper.cpp sweep_figures.cpp)
 # The output folder of a run: default place, whose run it holds, replaced whole (runner/run_folder.h).
 target_sources(satsim_runner PRIVATE run_folder.cpp)

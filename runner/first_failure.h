@@ -1,12 +1,10 @@
 #pragma once
-// The failure a parallel loop reports, made independent of the thread count: the
-// exception of the lowest-numbered job that threw. A job is skipped once a lower-numbered
-// one has failed (its result would be thrown away), while every job below the first
-// failure still runs, so the lowest failing job is always found.
-//
-//   FirstFailure failures;
-//   parallel_for(n, [&](std::size_t i) { failures.run(i, [&] { work(i); }); });
-//   failures.rethrow();
+// The error rule of the worker pool (runner/worker_pool.h), which makes the failure a
+// parallel loop reports independent of the thread count: the exception of the
+// lowest-numbered job that threw, in whatever order in time they threw. A job is skipped
+// once a lower-numbered one has failed (its result would be thrown away); the pool takes
+// jobs in index order, so every job below the first failure still runs and the lowest
+// failing job is always found.
 
 #include <atomic>
 #include <cstddef>
@@ -31,8 +29,6 @@ class FirstFailure {
       }
     }
   }
-
-  bool failed() const { return error_ != nullptr; }
 
   // Rethrows the recorded exception, if any. Call after every job has returned.
   void rethrow() const {

@@ -10,7 +10,7 @@
 #include "runner/gridworld_outputs.h"
 #include "runner/run_folder.h"
 #include "runner/sweep_eta.h"
-#include "runner/sweep_pool.h"
+#include "runner/sweep_jobs.h"
 #include "runner/sweep_results.h"
 
 namespace satsim::runner {

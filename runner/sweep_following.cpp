@@ -25,7 +25,7 @@
 #include "runner/report_text.h"
 #include "runner/statistics.h"
 #include "runner/run_folder.h"
-#include "runner/sweep_pool.h"
+#include "runner/sweep_jobs.h"
 #include "runner/sweep_results.h"
 #include "runner/wilcoxon.h"
 

@@ -26,12 +26,14 @@ target_sources(sweep_test PRIVATE run_folder_test.cpp)
 target_sources(sweep_test PRIVATE merge_hint_test.cpp)
 # The number format of the sweep and bench reports (runner/report_text.h).
 target_sources(sweep_test PRIVATE report_text_test.cpp)
-# The sweep worker pool: every job once, the lowest-numbered job's error on any thread count.
-target_sources(sweep_test PRIVATE sweep_pool_test.cpp sweep_eta_test.cpp)
+# Sweep runs on the worker pool: each run's share of the threads, progress; the sweep ETA.
+target_sources(sweep_test PRIVATE sweep_jobs_test.cpp sweep_eta_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
 target_sources(runner_test PRIVATE numerical_guard_test.cpp first_failure_test.cpp)
+# The one worker pool (runner/worker_pool.h): every job once, the lowest-numbered job's error on 1, 2 and 4 threads.
+target_sources(runner_test PRIVATE worker_pool_test.cpp)
 # What a gridworld algorithm converged to (runner/converged_to.h): goal or no goal, in summary.json.
 target_sources(runner_test PRIVATE converged_to_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)

@@ -1,36 +1,26 @@
+// The pool's error rule (runner/first_failure.h) on its own, with the order in time of the
+// jobs written out: one thread, no timing. The pool under threads: worker_pool_test.cpp.
 #include "runner/first_failure.h"
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace satsim::runner {
 namespace {
 
-// Runs jobs 0..n-1 on `threads` threads as the runners do (a shared counter); jobs in
-// `failing` throw their own index.
-std::string first_error(std::size_t n, int threads, const std::vector<std::size_t>& failing,
-                        std::vector<int>* ran = nullptr) {
+// Runs the jobs in `order` (the order in time); jobs in `failing` throw their own index.
+std::string error_after(const std::vector<std::size_t>& order, const std::vector<std::size_t>& failing,
+                        std::vector<std::size_t>* ran = nullptr) {
   FirstFailure failures;
-  std::atomic<std::size_t> next{0};
-  std::vector<std::atomic<int>> done(n);
-  auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;)
-      failures.run(i, [&] {
-        done[i] = 1;
-        for (std::size_t f : failing)
-          if (f == i) throw std::runtime_error("job " + std::to_string(i));
-      });
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (ran != nullptr)
-    for (auto& d : done) ran->push_back(d);
+  for (std::size_t i : order)
+    failures.run(i, [&] {
+      if (ran != nullptr) ran->push_back(i);
+      for (std::size_t f : failing)
+        if (f == i) throw std::runtime_error("job " + std::to_string(i));
+    });
   try {
     failures.rethrow();
   } catch (const std::runtime_error& e) {
@@ -39,19 +29,18 @@ std::string first_error(std::size_t n, int threads, const std::vector<std::size_
   return "";
 }
 
-TEST(FirstFailure, ReportsTheLowestFailingJobWhateverTheThreads) {
-  for (int threads : {1, 2, 4}) {
-    SCOPED_TRACE(threads);
-    EXPECT_EQ(first_error(64, threads, {41, 7, 13}), "job 7");
-    EXPECT_EQ(first_error(64, threads, {63}), "job 63");
-    EXPECT_EQ(first_error(64, threads, {}), "");
-  }
+TEST(FirstFailure, ReportsTheLowestFailingJobWhicheverThrewFirst) {
+  EXPECT_EQ(error_after({0, 1, 2, 3, 4, 5, 6, 7}, {7, 3}), "job 3");
+  EXPECT_EQ(error_after({0, 1, 2, 4, 5, 6, 7, 3}, {7, 3}), "job 3");  // job 7 threw first
+  EXPECT_EQ(error_after({0, 1, 2}, {2}), "job 2");
+  EXPECT_EQ(error_after({0, 1, 2}, {}), "");
 }
 
-TEST(FirstFailure, EveryJobBelowTheFirstFailureRunsAndLaterOnesAreSkippedOnOneThread) {
-  std::vector<int> ran;
-  EXPECT_EQ(first_error(10, 1, {4, 2}, &ran), "job 2");
-  EXPECT_EQ(ran, (std::vector<int>{1, 1, 1, 0, 0, 0, 0, 0, 0, 0}));
+TEST(FirstFailure, SkipsJobsAboveAFailureAndRunsThoseBelowIt) {
+  std::vector<std::size_t> ran;
+  EXPECT_EQ(error_after({0, 1, 5, 6, 2, 3, 4}, {5, 2}, &ran), "job 2");
+  // 6 comes after 5 failed: skipped; 2 is below it: runs and fails; 3 and 4 then skipped.
+  EXPECT_EQ(ran, (std::vector<std::size_t>{0, 1, 5, 2}));
 }
 
 }  // namespace
