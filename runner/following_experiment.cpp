@@ -1,15 +1,12 @@
 #include "runner/following_experiment.h"
 
-#include <atomic>
 #include <chrono>
-#include <mutex>
-#include <thread>
 
 #include "core/stop_request.h"
-#include "runner/first_failure.h"
 #include "runner/following_checkpoint.h"
 #include "runner/following_env.h"
 #include "runner/following_recorder.h"
+#include "runner/worker_pool.h"
 #include "sim/car/sensors.h"
 
 namespace satsim::runner {
@@ -79,36 +76,24 @@ std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
     else
       todo.push_back(i);
   }
-  std::atomic<std::size_t> next{0}, done{n - todo.size()};
-  FirstFailure failures;  // the lowest subject's error, whatever the thread count
-  auto work = [&] {
-    for (std::size_t k; !stop_requested() && (k = next.fetch_add(1)) < todo.size();) {
-      const std::size_t i = todo[k];
-      failures.run(i, [&] {
+  const std::size_t already = n - todo.size();
+  PoolLoop loop;
+  loop.stop = [] { return stop_requested(); };  // between subjects; a subject stops itself too
+  std::size_t shown = ~std::size_t{0};
+  if (options.progress)
+    loop.supervise = [&](std::size_t done) {
+      if (stop_requested()) return;  // no progress once stopping: the run is not done
+      if (already + done != shown) options.progress(shown = already + done, n);
+    };
+  // The lowest subject's error, whatever the thread count.
+  run_jobs(
+      todo.size(), options.threads,
+      [&](std::size_t k) {
+        const std::size_t i = todo[k];
         results[i] = run_subject(s, population[i + 1], policy);
         checkpoints.subject_done(i, results[i], test_wall_before + seconds_since(t1));
-      });
-      done.fetch_add(1);
-    }
-  };
-  const std::size_t threads = std::max<std::size_t>(
-      1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.threads)), todo.size()));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  if (options.progress) {
-    std::thread main_worker(work);
-    std::size_t shown = ~std::size_t{0};
-    while (done.load() < n && !stop_requested()) {
-      if (done.load() != shown) options.progress(shown = done.load(), n);
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    main_worker.join();
-    if (!stop_requested()) options.progress(n, n);
-  } else {
-    work();
-  }
-  for (auto& t : pool) t.join();
-  failures.rethrow();
+      },
+      loop);
   throw_if_stop_requested();  // a stop between subjects: no subject threw, some never started
   return results;
 }

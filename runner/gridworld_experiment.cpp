@@ -1,12 +1,7 @@
 #include "runner/gridworld_experiment.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <condition_variable>
-#include <thread>
 
 #include "core/numerical_error.h"
 #include "core/rng.h"
@@ -16,10 +11,10 @@
 #include "learner/q_learner.h"
 #include "learner/satisficing_learner.h"
 #include "runner/checkpoint_file.h"
-#include "runner/first_failure.h"
 #include "runner/gridworld_checkpoint.h"
 #include "runner/learner_board.h"
 #include "runner/statistics.h"
+#include "runner/worker_pool.h"
 #include "sim/gridworld/grid_map.h"
 #include "sim/gridworld/random_world.h"
 
@@ -184,40 +179,27 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
   return st;
 }
 
-// Trains the learners of one algorithm whose slots are not Finished on `threads` worker
-// threads, while this thread reports progress and writes periodic checkpoints. Returns
-// when all are finished, or when a stop was requested and every worker has posted where
-// it stopped. `job(i, gate, board)` runs learner i. When this thread fails (a checkpoint
-// that cannot be written), the workers are stopped and joined before the error goes on:
-// an exception past joinable std::threads would end the process (std::terminate).
+// Trains the learners of one algorithm whose slots are not Finished on `threads` workers
+// of the pool (runner/worker_pool.h), while this thread reports progress and writes
+// periodic checkpoints, so the learners never read a clock. Returns when all are
+// finished, or when a stop was requested and every worker has posted where it stopped;
+// rethrows the lowest-numbered failing learner's error. `job(i, gate)` runs learner i and
+// puts it on the board as finished or left. When this thread fails (a checkpoint that
+// cannot be written), the running learners are stopped at their next epoch boundary and
+// the workers joined before the error goes on.
 void train_learners(std::vector<LearnerSlot>& slots, int threads,
                     const std::function<void(std::size_t, EpochGate&, LearnerBoard&)>& job,
                     const std::function<void(std::size_t)>& progress,
                     const std::function<void(LearnerBoard&)>& checkpoint, double checkpoint_every_s) {
-  const std::size_t n = slots.size();
   LearnerBoard board(slots);
   std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < slots.size(); ++i)
     if (slots[i].status != LearnerSlot::Status::Finished) todo.push_back(i);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t k; !stop_requested() && !board.abandoned() && (k = next.fetch_add(1)) < todo.size();) {
-      EpochGate gate(board, todo[k]);
-      job(todo[k], gate, board);
-    }
-    board.worker_exited();
-  };
-  // Workers always run on their own threads, so this one can keep the checkpoint clock
-  // without the learners ever reading a clock.
-  const std::size_t workers =
-      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), todo.size()));
-  std::vector<std::thread> pool;
-  std::exception_ptr failure;
-  try {
-    for (std::size_t t = 0; t < workers; ++t) pool.emplace_back(worker);
-    auto last_checkpoint = std::chrono::steady_clock::now();
-    for (bool all_exited = false; !all_exited;) {
-      all_exited = board.wait(std::chrono::milliseconds(200), pool.size());
+  PoolLoop loop;
+  loop.stop = [] { return stop_requested(); };
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  loop.supervise = [&](std::size_t) {
+    try {
       if (progress) progress(board.finished());
       // Also once the last learner has finished, when due: the end of an algorithm is saved.
       const auto now = std::chrono::steady_clock::now();
@@ -226,13 +208,18 @@ void train_learners(std::vector<LearnerSlot>& slots, int threads,
         checkpoint(board);
         last_checkpoint = std::chrono::steady_clock::now();
       }
+    } catch (...) {
+      board.abandon();  // the running learners stop at their next epoch boundary
+      throw;
     }
-  } catch (...) {
-    failure = std::current_exception();
-    board.abandon();
-  }
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+  };
+  run_jobs(
+      todo.size(), threads,
+      [&](std::size_t k) {
+        EpochGate gate(board, todo[k]);
+        job(todo[k], gate, board);
+      },
+      loop);
 }
 
 }  // namespace
@@ -293,23 +280,24 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
     };
     const bool keep_all = s.tables == config::TableOutput::All;
     const bool keep_first = s.tables == config::TableOutput::First;
-    FirstFailure failures;  // the lowest-numbered learner's error, whatever the thread count
     auto job = [&](std::size_t i, EpochGate& gate, LearnerBoard& board) {
       const int w = static_cast<int>(i / per_world), k = static_cast<int>(i % per_world);
-      LearnerSlot& slot = current.learners[i];  // this worker's alone until it posts or finishes
-      LearnerProgress p = slot.status == LearnerSlot::Status::InProgress
-                              ? slot.progress
-                              : fresh_progress(s.experiment, learner_seed(s.seed, w, k));
       bool finished = false;
-      failures.run(i, [&] {
-        try {
-          finished = run_learner_from(res.algorithm, worlds[static_cast<std::size_t>(w)], s, p, gate,
-                                      keep_all || (keep_first && i == 0));
-        } catch (const NumericalError& e) {
-          throw e.within(std::string(learner::algorithm_name(res.algorithm)) + ", world " + std::to_string(w) +
-                         ", learner " + std::to_string(k));
-        }
-      });
+      LearnerProgress p;
+      try {
+        LearnerSlot& slot = current.learners[i];  // this worker's alone until it posts or finishes
+        p = slot.status == LearnerSlot::Status::InProgress ? slot.progress
+                                                           : fresh_progress(s.experiment, learner_seed(s.seed, w, k));
+        finished = run_learner_from(res.algorithm, worlds[static_cast<std::size_t>(w)], s, p, gate,
+                                    keep_all || (keep_first && i == 0));
+      } catch (const NumericalError& e) {
+        board.leave(i);  // a snapshot waits for running learners only
+        throw e.within(std::string(learner::algorithm_name(res.algorithm)) + ", world " + std::to_string(w) +
+                       ", learner " + std::to_string(k));
+      } catch (...) {
+        board.leave(i);
+        throw;
+      }
       if (finished)
         board.finish(i, std::move(p));
       else
@@ -328,7 +316,6 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
     };
     train_learners(current.learners, options.threads, job, progress,
                    checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr, options.checkpoint_every_s);
-    failures.rethrow();
     if (stop_requested()) {
       bool all_finished = true;
       for (const auto& slot : current.learners) all_finished &= slot.status == LearnerSlot::Status::Finished;

@@ -45,21 +45,6 @@ void LearnerBoard::leave(std::size_t i) {
   cv_.notify_all();
 }
 
-void LearnerBoard::worker_exited() {
-  {
-    std::lock_guard lock(mutex_);
-    ++exited_;
-  }
-  cv_.notify_all();
-}
-
-bool LearnerBoard::wait(std::chrono::milliseconds timeout, std::size_t workers) {
-  std::unique_lock lock(mutex_);
-  const std::size_t seen = finished_;
-  cv_.wait_for(lock, timeout, [&] { return exited_ == workers || finished_ != seen; });
-  return exited_ == workers;
-}
-
 void LearnerBoard::abandon() {
   abandoned_.store(true);
   // A new generation makes every gate look at the board (and so see abandoned()); the

@@ -10,7 +10,6 @@
 // need not be from one instant: each is a valid place for its learner to continue.
 
 #include <atomic>
-#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -32,13 +31,10 @@ class LearnerBoard {
   void post(std::size_t i, LearnerProgress progress, std::uint32_t generation);
   void finish(std::size_t i, LearnerProgress progress);
   void leave(std::size_t i);  // learner i stopped (after a post) or failed
-  void worker_exited();
   // True once the coordinator has abandoned the run: workers take no new learner.
   bool abandoned() const { return abandoned_.load(); }
 
-  // Coordinator side. Waits for a learner to finish, every worker to exit, or the timeout;
-  // true when all `workers` have exited.
-  bool wait(std::chrono::milliseconds timeout, std::size_t workers);
+  // Coordinator side (the worker pool's supervisor, runner/worker_pool.h).
   std::size_t finished() const;
   // Makes every running learner stop at its next epoch boundary (after posting, as for a
   // stop) and the workers take no new one: the coordinator failed (a checkpoint it could
@@ -63,7 +59,7 @@ class LearnerBoard {
   std::vector<LearnerSlot>& slots_;
   std::vector<std::uint32_t> posted_;
   std::vector<char> running_;
-  std::size_t finished_ = 0, exited_ = 0;
+  std::size_t finished_ = 0;
   std::atomic<std::uint32_t> generation_{0};
   std::atomic<bool> abandoned_{false};
   mutable std::mutex mutex_;

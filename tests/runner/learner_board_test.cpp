@@ -58,7 +58,6 @@ TEST(LearnerBoard, ASnapshotWaitsForEveryRunningLearnersPost) {
       (void)gate.stop_here([&] { return at_epoch(e); });
     }
     board.finish(0, at_epoch(1000000));
-    board.worker_exited();
   });
   // Learner 1 never started, so the snapshot does not wait for it.
   int seen_epochs = -1;
@@ -73,8 +72,6 @@ TEST(LearnerBoard, ASnapshotWaitsForEveryRunningLearnersPost) {
   EXPECT_GE(seen_epochs, 1);
   EXPECT_LE(seen_epochs, epoch.load());  // a real epoch boundary of the worker, not a later one
   done.store(true);
-  // wait() also returns (false) when a learner finishes: the coordinator loops, as here.
-  while (!board.wait(std::chrono::milliseconds(60000), 1)) EXPECT_EQ(board.finished(), 1u);
   worker.join();
   EXPECT_EQ(slots[0].status, LearnerSlot::Status::Finished);
   EXPECT_EQ(slots[0].progress.epochs_done, 1000000);
@@ -92,23 +89,7 @@ TEST(LearnerBoard, AbandonStopsARunningLearnerAfterItPostsAndTakesNoNewOne) {
   EXPECT_EQ(slots[0].status, LearnerSlot::Status::InProgress);  // ... having posted where it was
   EXPECT_EQ(slots[0].progress.epochs_done, 7);
   board.leave(0);
-  board.worker_exited();
-  EXPECT_TRUE(board.wait(std::chrono::milliseconds(60000), 1));
   EXPECT_EQ(board.finished(), 0u);
-}
-
-TEST(LearnerBoard, WaitReportsWhetherEveryWorkerHasExited) {
-  std::vector<LearnerSlot> slots(2);
-  LearnerBoard board(slots);
-  board.start(0);
-  board.finish(0, at_epoch(5));
-  board.worker_exited();
-  // One learner finished since the wait began? No: it finished before. One of two workers
-  // exited: the wait times out (at once: 0 ms) and says not all have.
-  EXPECT_FALSE(board.wait(std::chrono::milliseconds(0), 2));
-  board.worker_exited();
-  EXPECT_TRUE(board.wait(std::chrono::milliseconds(0), 2));
-  EXPECT_EQ(board.finished(), 1u);
 }
 
 }  // namespace

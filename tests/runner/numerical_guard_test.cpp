@@ -66,7 +66,7 @@ TEST(TableGuard, GridworldOverflowNamesLearnerWorldEpochAndEntry) {
                 "[experiment]\nlearners = 3\nepochs = 20\ntest_every = 10\n");
   s.rewards.step = 1.7e308;
   // Every learner overflows in its first epoch; the run reports learner 0 of the first
-  // algorithm whatever the thread count (runner/first_failure.h; tested on its own there).
+  // algorithm whatever the thread count (runner/worker_pool.h; tested on its own there).
   const std::string expected = "satisficing, world 0, learner 0, epoch 0: table G at state 181, action 2 is inf";
   EXPECT_EQ(grid_error(s, 1), expected);
   EXPECT_EQ(grid_error(s, 2), expected);
