@@ -261,9 +261,10 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
             "in `section4_2_curves.csv`.\n\n";
     }
     if (want("4.4")) {
-      md << "## Section 4.4: satisficing against softmax on normalised μA − μR\n\n| rc | satisficing steady "
-            "collisions | normalised steady collisions | satisficing convergence | normalised convergence |\n"
-            "|---|---|---|---|---|\n";
+      md << "## Section 4.4: satisficing against softmax on normalised μA − μR\n\nSteady collisions are the mean "
+            "across learners ± the half-width of its 95 % t-interval; a convergence epoch is read off the mean curve "
+            "of the one world, so it has no interval.\n\n| rc | satisficing steady collisions | normalised steady "
+            "collisions | satisficing convergence | normalised convergence |\n|---|---|---|---|---|\n";
       for (double rc : kRc42) {
         const auto* s = find(by_rc[rc], Algorithm::Satisficing);
         const auto* n = find(by_rc[rc], Algorithm::NormalizedSoftmax);
@@ -271,8 +272,9 @@ std::string write_paper_report(const runner::PaperResults& results, const std::f
           const int e = a->worlds.front().convergence_epoch;
           return e >= 0 ? std::to_string(e) : std::string("never");
         };
-        md << "| " << rc_tag(rc) << " | " << report_number(s->steady_collisions, kDigits) << " | "
-           << report_number(n->steady_collisions, kDigits) << " | " << ce(s) << " | " << ce(n) << " |\n";
+        md << "| " << rc_tag(rc) << " | " << with_interval(s->steady_collisions, s->steady_collisions_ci95) << " | "
+           << with_interval(n->steady_collisions, n->steady_collisions_ci95) << " | " << ce(s) << " | " << ce(n)
+           << " |\n";
       }
       md << "\nCapped by the safety cap, normalised (learning epochs / test trials):";
       for (double rc : kRc42) {

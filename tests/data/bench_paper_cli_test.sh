@@ -22,6 +22,9 @@ same() {  # same FOLDER: its files equal those of $work/one
 grep -q '^| path length | satisficing |' "$work/one/report.md" || fail "no Section 4.2 table"
 grep -q '^Mean convergence ratio softmax / satisficing' "$work/one/report.md" || fail "no Section 4.3 ratio"
 grep -q '^## Section 4.4' "$work/one/report.md" || fail "no Section 4.4 table"
+# Section 4.4's collisions carry their interval: "| 0.60 | a ± b | c ± d | ..."
+sed -n '/^## Section 4.4/,/^## Section 4.3/p' "$work/one/report.md" | grep -Eq '^\| 0\.60 \| [0-9.]+ ± [0-9.]+ \| [0-9.]+ ± [0-9.]+ \|' \
+  || fail "Section 4.4's collisions have no interval"
 "$satsim" bench paper $tiny --threads 2 --out "$work/two" >/dev/null || fail "2 threads: exit $?"
 same "$work/two"
 
