@@ -11,7 +11,8 @@ pybind11_add_module(_satsim MODULE
   src/learner_binding.cpp
   src/pedal_binding.cpp
   src/run_binding.cpp
-  src/image_array.cpp)
+  src/image_array.cpp
+  src/action_argument.cpp)
 target_link_libraries(_satsim PRIVATE satsim_runner satsim_render satsim_warnings)
 set(SATSIM_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/satsim)
 set_target_properties(_satsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SATSIM_PYTHON_PACKAGE_DIR})

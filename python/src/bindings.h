@@ -33,6 +33,12 @@ pybind11::handle reset_needed_type();
 // ValueError out of range; `what` names the argument in the message.
 std::uint64_t seed_from_python(pybind11::handle value, const char* what);
 
+// An env's action from Python: an int in [0, num_actions), numpy integers too, never a bool
+// (action_argument.cpp). TypeError for other types, ValueError out of range; the messages
+// start with `where` ("GridWorldEnv.step") and explain the actions by `meaning`.
+long action_from_python(pybind11::handle action, long num_actions, const std::string& where,
+                        const std::string& meaning);
+
 // A rendered picture as the (height, width, 3) uint8 RGB array of an env's render()
 // (image_array.cpp): the alpha channel dropped.
 pybind11::array_t<std::uint8_t> rgb_array(const render::Image& image);

@@ -205,24 +205,8 @@ class GridWorldCore {
   }
 
   std::uint32_t checked_action(py::handle action) const {
-    PyObject* o = action.ptr();
-    long v;
-    if (PyLong_CheckExact(o)) {
-      v = PyLong_AsLong(o);
-      if (v == -1 && PyErr_Occurred()) {
-        PyErr_Clear();
-        v = -2;  // out of range below
-      }
-    } else if (PyIndex_Check(o) && !PyBool_Check(o)) {  // numpy integers
-      v = py::reinterpret_steal<py::int_>(PyNumber_Index(o)).cast<long>();
-    } else {
-      throw py::type_error("GridWorldEnv.step: action must be an int in [0, 4) (0 N, 1 S, 2 E, 3 W), got " +
-                           std::string(py::str(py::type::handle_of(action).attr("__name__"))) + " " +
-                           std::string(py::repr(action)));
-    }
-    if (v < 0 || v >= static_cast<long>(grid::kNumActions))
-      throw py::value_error("GridWorldEnv.step: action must be in [0, 4) (0 N, 1 S, 2 E, 3 W), got " +
-                            std::string(py::repr(action)));
+    const long v = action_from_python(action, static_cast<long>(grid::kNumActions), "GridWorldEnv.step",
+                                      "0 N, 1 S, 2 E, 3 W");
     if (episode_ != Episode::Running) throw_reset_needed();
     return static_cast<std::uint32_t>(v);
   }

@@ -209,26 +209,8 @@ class PedalEnvCore {
   }
 
   std::int32_t checked_action(py::handle action) const {
-    PyObject* o = action.ptr();
-    const long n = static_cast<long>(num_actions());
-    long v;
-    if (PyLong_CheckExact(o)) {
-      v = PyLong_AsLong(o);
-      if (v == -1 && PyErr_Occurred()) {
-        PyErr_Clear();
-        v = -2;  // out of range below
-      }
-    } else if (PyIndex_Check(o) && !PyBool_Check(o)) {  // numpy integers
-      v = py::reinterpret_steal<py::int_>(PyNumber_Index(o)).cast<long>();
-    } else {
-      throw py::type_error("PedalEnv.step: action must be an int in [0, " + std::to_string(n) +
-                           ") (0 no force, 1 small, 2 large), got " +
-                           std::string(py::str(py::type::handle_of(action).attr("__name__"))) + " " +
-                           std::string(py::repr(action)));
-    }
-    if (v < 0 || v >= n)
-      throw py::value_error("PedalEnv.step: action must be in [0, " + std::to_string(n) +
-                            ") (0 no force, 1 small, 2 large), got " + std::string(py::repr(action)));
+    const long v = action_from_python(action, static_cast<long>(num_actions()), "PedalEnv.step",
+                                      "0 no force, 1 small, 2 large");
     if (phase_ != Phase::Running) throw_reset_needed("PedalEnv.step");
     return static_cast<std::int32_t>(v);
   }
