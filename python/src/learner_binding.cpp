@@ -291,6 +291,26 @@ Algorithm parse_exploration(const std::string& name, const std::string& cls, boo
   return *a;
 }
 
+// The constructor of a learner that takes an exploration name, QLearner(num_states,
+// num_actions=4, exploration=<default>, *, seed=0, rng=None, **params): one definition for
+// both such classes, so their arguments, checks and messages cannot drift apart.
+template <class L>
+void bind_init_with_exploration(PyClass<L>& c, const std::string& cls, const char* default_exploration,
+                                bool normalized, std::int64_t max_states, std::int64_t max_actions) {
+  using P = PyLearner<L>;
+  c.def(py::init([cls, normalized, max_states, max_actions](std::int64_t ns, std::int64_t na,
+                                                            const std::string& exploration, py::handle seed,
+                                                            std::shared_ptr<Rng> rng, const py::kwargs& kw) {
+          const Algorithm a = parse_exploration(exploration, cls, normalized);
+          const LearnerParams p = params_from(kw, cls);
+          return std::make_unique<P>(
+              L(count(ns, cls, "num_states", max_states), count(na, cls, "num_actions", max_actions), p, a), cls,
+              seed_from_python(seed, "seed"), std::move(rng));
+        }),
+        py::arg("num_states"), py::arg("num_actions") = 4, py::arg("exploration") = default_exploration,
+        py::kw_only(), py::arg("seed") = 0, py::arg("rng").none(true) = py::none());
+}
+
 const char* kTablesDoc = " Tables (G, L or Q) are read as numpy COPIES.";
 
 template <class L>
@@ -375,16 +395,7 @@ QLearner(num_states, num_actions=4, exploration="softmax", *, seed=0, rng=None, 
 exploration is "softmax" (greedy_probability 0.925), "boltzmann" (temperature), "epsilon_greedy"
 (epsilon) or "greedy"; test_action() and greedy_action() are greedy with a random tie-break.)doc") +
                                  kTablesDoc).c_str());
-    c.def(py::init([max_states, max_actions](std::int64_t ns, std::int64_t na, const std::string& exploration,
-                                             py::handle seed, std::shared_ptr<Rng> rng, const py::kwargs& kw) {
-           const std::string cls = "QLearner";
-           const Algorithm a = parse_exploration(exploration, cls, false);
-           const LearnerParams p = params_from(kw, cls);
-           return std::make_unique<P>(L(count(ns, cls, "num_states", max_states), count(na, cls, "num_actions", max_actions), p, a),
-                                      cls, seed_from_python(seed, "seed"), std::move(rng));
-         }),
-         py::arg("num_states"), py::arg("num_actions") = 4, py::arg("exploration") = "softmax", py::kw_only(),
-         py::arg("seed") = 0, py::arg("rng").none(true) = py::none());
+    bind_init_with_exploration(c, "QLearner", "softmax", false, max_states, max_actions);
     bind_common(c);
     c.def("greedy_action", &P::test_action, py::arg("state"), "Alias of test_action(): greedy on Q.")
         .def_property_readonly("Q", [](const P& p) {
@@ -408,16 +419,7 @@ exploration a softmax on mu_A - mu_R.
 NormalizedSoftmaxLearner(num_states, num_actions=4, exploration="normalized_softmax", *, seed=0,
 rng=None, **params); exploration "normalized_softmax" (the paper's) or "normalized_boltzmann".)doc") +
                                                  kTablesDoc).c_str());
-    c.def(py::init([max_states, max_actions](std::int64_t ns, std::int64_t na, const std::string& exploration,
-                                             py::handle seed, std::shared_ptr<Rng> rng, const py::kwargs& kw) {
-           const std::string cls = "NormalizedSoftmaxLearner";
-           const Algorithm a = parse_exploration(exploration, cls, true);
-           const LearnerParams p = params_from(kw, cls);
-           return std::make_unique<P>(L(count(ns, cls, "num_states", max_states), count(na, cls, "num_actions", max_actions), p, a),
-                                      cls, seed_from_python(seed, "seed"), std::move(rng));
-         }),
-         py::arg("num_states"), py::arg("num_actions") = 4, py::arg("exploration") = "normalized_softmax",
-         py::kw_only(), py::arg("seed") = 0, py::arg("rng").none(true) = py::none());
+    bind_init_with_exploration(c, "NormalizedSoftmaxLearner", "normalized_softmax", true, max_states, max_actions);
     bind_common(c);
     bind_gain_loss(c);
     c.def("greedy_action", &P::test_action, py::arg("state"), "Alias of test_action(): greedy on mu_A - mu_R.")
