@@ -17,10 +17,10 @@
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "runner/merge_hint.h"
+#include "runner/mode_dispatch.h"
 #include "runner/output_set.h"
 #include "runner/sweep_emit.h"
 #include "runner/sweep_execution.h"
-#include "runner/sweep_merge.h"
 #include "runner/sweep_paper.h"
 #include "runner/sweep_plan.h"
 

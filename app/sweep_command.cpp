@@ -15,13 +15,13 @@
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "runner/merge_hint.h"
+#include "runner/mode_dispatch.h"
 #include "runner/output_set.h"
 #include "runner/run_folder.h"
 #include "runner/sweep_emit.h"
 #include "runner/sweep_execution.h"
 #include "runner/sweep_file.h"
 #include "runner/sweep_following.h"
-#include "runner/sweep_merge.h"
 #include "runner/sweep_plan.h"
 
 namespace satsim::app {

@@ -26,3 +26,5 @@ target_sources(satsim_runner PRIVATE run_folder.cpp)
 target_sources(satsim_runner PRIVATE merge_hint.cpp)
 # What `satsim validate` checks, shared with the Python package (runner/validate_file.h).
 target_sources(satsim_runner PRIVATE validate_file.cpp)
+# The one place in runner/ that chooses between the modes (runner/mode_dispatch.h).
+target_sources(satsim_runner PRIVATE mode_dispatch.cpp)

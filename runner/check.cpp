@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -14,10 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "core/number_text.h"
-#include "runner/following_experiment.h"
-#include "runner/following_outputs.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_outputs.h"
+#include "runner/mode_dispatch.h"
 
 namespace satsim::runner {
 namespace {
@@ -69,25 +65,6 @@ const nlohmann::json* find_metric(const nlohmann::json& root, const std::string&
   return node;
 }
 
-// The car-following loader keeps its own band type; both read as config::Expectations.
-config::Expectations expectations_of(const config::GridScenario& s) { return s.expectations; }
-template <typename Spec>
-config::Expectations expectations_of(const Spec& s) {
-  if constexpr (std::is_same_v<std::decay_t<decltype(s.expectations)>, config::Expectations>) {
-    return s.expectations;
-  } else {
-    config::Expectations e;
-    for (const auto& [key, band] : s.expectations) {
-      config::MetricBand b;
-      b.metric = key;
-      b.min = band.min;
-      b.max = band.max;
-      e.bands.push_back(b);
-    }
-    return e;
-  }
-}
-
 // A fresh, empty folder of our own under the system's temporary folder.
 std::filesystem::path make_temp_dir() {
   std::string templ = (std::filesystem::temp_directory_path() / "satsim-check-XXXXXX").string();
@@ -99,20 +76,6 @@ std::optional<std::string> read_if_present(const std::filesystem::path& p) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec)) return std::nullopt;
   return read_file(p, kMaxStateBytes);
-}
-
-// Runs the scenario into `dir` as `satsim run --out dir` would.
-void run_into(const config::ScenarioSpec& spec, int threads, const std::filesystem::path& dir) {
-  if (const auto* grid = std::get_if<config::GridScenario>(&spec)) {
-    ExperimentOptions eo;
-    eo.threads = threads;
-    gridworld_outputs(*grid, run_grid_experiment(*grid, eo)).write_to(dir);
-  } else {
-    const auto& f = std::get<config::FollowingScenario>(spec);
-    FollowingOptions fo;
-    fo.threads = threads;
-    following_outputs(f, run_following(f, fo)).write_to(dir);
-  }
 }
 
 // Byte offset of a 1-based (line, column) position; columns count code points.
@@ -255,13 +218,13 @@ ScenarioCheck check_scenario(const std::filesystem::path& file, const CheckOptio
   std::filesystem::path dir;
   try {
     const config::LoadedScenario loaded = config::load_scenario(file);
-    const config::Expectations ex = std::visit([](const auto& s) { return expectations_of(s); }, loaded.spec);
+    const config::Expectations ex = std::visit([](const auto& s) { return s.expectations; }, loaded.spec);
     check.name = std::visit([](const auto& s) { return s.name; }, loaded.spec);
     // A file with nothing to check would pass silently, which is never what was meant.
     if (ex.empty())
       throw InputError({check.file, 0, 0}, "expectations", "nothing to check (no [expectations] table)");
     dir = make_temp_dir();
-    run_into(loaded.spec, options.threads, dir);
+    run_scenario_into(loaded.spec, options.threads, dir);
     const std::string summary = read_file(dir / "summary.json", kMaxStateBytes);
     check.rows = evaluate_bands(ex.bands, summary);
     std::map<std::string, std::string> changed;

@@ -21,7 +21,6 @@
 #include "core/number_text.h"
 #include "core/rng.h"
 #include "runner/following_outputs.h"
-#include "runner/gridworld_outputs.h"
 #include "runner/report_text.h"
 #include "runner/statistics.h"
 #include "runner/run_folder.h"

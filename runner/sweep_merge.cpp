@@ -13,7 +13,6 @@
 #include "runner/statistics.h"
 #include "runner/report_text.h"
 #include "runner/sweep_figures.h"
-#include "runner/sweep_following.h"
 #include "runner/sweep_plan.h"
 #include "runner/sweep_results.h"
 
@@ -51,11 +50,7 @@ bool is_algorithm_key(const std::string& k) { return k == "learner.algorithms" |
 
 }  // namespace
 
-SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {
-  const SweepPlan plan = read_sweep_plan(dirs);
-  const std::vector<std::filesystem::path> run_dirs = finished_run_dirs(plan, dirs);
-  if (plan.mode == kFollowingMode) return merge_following_sweep(plan, run_dirs);
-
+SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs) {
   const auto seed_axis = std::find(plan.axes.begin(), plan.axes.end(), "seed") - plan.axes.begin();
   auto paired = [&](std::size_t a) {
     return std::find(plan.paired.begin(), plan.paired.end(), plan.axes[a]) != plan.paired.end();

@@ -1,6 +1,7 @@
 #pragma once
-// `satsim merge`: the finished runs of one sweep, gathered from one or more output
-// folders (shards), as one results table and one report (docs/SWEEPS.md, "Results").
+// `satsim merge` of a gridworld sweep: its finished runs as one results table and one
+// report (docs/SWEEPS.md, "Results"). merge_sweep (runner/mode_dispatch.h) gathers the runs
+// from the shards and chooses this or the car-following merge (runner/sweep_following.h).
 //
 // results.csv  a row per run and algorithm: index, id, replicate, seed, the axis values,
 //              then the pooled summary metrics of sweep_algorithms.csv (texts copied as written)
@@ -20,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "runner/sweep_plan.h"
+
 namespace satsim::runner {
 
 struct SweepTables {
@@ -28,7 +31,8 @@ struct SweepTables {
   std::map<std::string, std::string> figures;  // pictures/by_<axis>.png -> PNG (runner/sweep_figures.h)
 };
 
-// Throws InputError when the folders hold different sweeps or a run is not finished.
-SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs);
+// The tables of a gridworld sweep from its finished runs' folders, in plan order
+// (finished_run_dirs of runner/sweep_results.h).
+SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs);
 
 }  // namespace satsim::runner

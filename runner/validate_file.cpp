@@ -2,10 +2,8 @@
 
 #include "config/scenario.h"
 #include "core/input_error.h"
-#include "runner/following_experiment.h"
-#include "runner/gridworld_experiment.h"
+#include "runner/mode_dispatch.h"
 #include "runner/sweep_file.h"
-#include "runner/sweep_following.h"
 #include "runner/sweep_plan.h"
 
 namespace satsim::runner {
@@ -21,10 +19,7 @@ std::optional<std::size_t> validate_as_sweep(const std::string& file) {
     throw;
   }
   const SweepPlan plan = expand_sweep(spec);
-  if (plan.mode == kFollowingMode)
-    (void)load_following_sweep_scenarios(spec, plan);
-  else
-    (void)load_sweep_scenarios(spec, plan);
+  load_sweep_run_scenarios(spec, plan);
   return plan.runs.size();
 }
 
@@ -40,10 +35,7 @@ std::optional<std::size_t> validate_file(const std::string& file, const std::vec
     if (!runs) throw;
     return runs;
   }
-  if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
-    (void)build_worlds(*grid);  // random worlds must be drawable too
-  else
-    (void)following_population(std::get<config::FollowingScenario>(loaded.spec));
+  build_run_inputs(loaded.spec);  // random worlds must be drawable too
   return std::nullopt;
 }
 

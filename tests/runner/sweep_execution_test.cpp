@@ -8,8 +8,8 @@
 #include <algorithm>
 
 #include "core/atomic_file.h"
+#include "runner/mode_dispatch.h"
 #include "runner/sweep_execution.h"
-#include "runner/sweep_merge.h"
 
 namespace satsim::runner {
 namespace {

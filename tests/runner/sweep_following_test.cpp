@@ -15,6 +15,7 @@
 #include "core/number_text.h"
 #include "core/rng.h"
 #include "runner/gridworld_outputs.h"
+#include "runner/mode_dispatch.h"
 #include "runner/sweep_following.h"
 
 namespace satsim::runner {

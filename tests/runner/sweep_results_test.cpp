@@ -9,8 +9,8 @@
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "runner/mode_dispatch.h"
 #include "runner/sweep_execution.h"
-#include "runner/sweep_merge.h"
 #include "runner/sweep_results.h"
 
 namespace satsim::runner {
