@@ -51,3 +51,5 @@ target_link_libraries(sweep_following_test PRIVATE nlohmann_json::nlohmann_json)
 add_test(NAME satsim_sweep_following_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/sweep_following_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_following_cli)
+# Only runner/mode_dispatch.cpp includes both gridworld and car-following headers (issue #14).
+add_test(NAME runner_mode_includes COMMAND sh ${PROJECT_SOURCE_DIR}/tests/runner/mode_includes_test.sh ${PROJECT_SOURCE_DIR})
