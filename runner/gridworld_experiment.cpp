@@ -183,7 +183,7 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
 // of the pool (runner/worker_pool.h), while this thread reports progress and writes
 // periodic checkpoints, so the learners never read a clock. Returns when all are
 // finished, or when a stop was requested and every worker has posted where it stopped;
-// rethrows the lowest-numbered failing learner's error. `job(i, gate)` runs learner i and
+// rethrows the lowest-numbered failing learner's error. `job(i, gate, board)` runs learner i and
 // puts it on the board as finished or left. When this thread fails (a checkpoint that
 // cannot be written), the running learners are stopped at their next epoch boundary and
 // the workers joined before the error goes on.
