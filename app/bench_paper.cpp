@@ -1,5 +1,5 @@
 // `satsim bench paper`: the paper's Section 4 at a chosen scale, as sweeps
-// (runner/sweep_paper.h): the shipped sweep files scenarios/sweeps/bench_paper_4_*.toml
+// (runner/paper/sweeps.h): the shipped sweep files scenarios/sweeps/bench_paper_4_*.toml
 // with the scale applied, run resumably on all cores, or one shard of them
 // (`--shard I/N`), or as a Slurm job array / GNU parallel line (`--emit`); the report
 // sets our numbers beside the paper's and is built from the runs' files, so
@@ -10,19 +10,19 @@
 #include <filesystem>
 #include <utility>
 
-#include "app/bench_paper_report.h"
 #include "app/commands.h"
 #include "app/data_dir.h"
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
-#include "runner/merge_hint.h"
 #include "runner/mode_dispatch.h"
-#include "runner/output_set.h"
-#include "runner/sweep_emit.h"
-#include "runner/sweep_execution.h"
-#include "runner/sweep_paper.h"
-#include "runner/sweep_plan.h"
+#include "runner/output/output_set.h"
+#include "runner/paper/report.h"
+#include "runner/paper/sweeps.h"
+#include "runner/sweep/emit.h"
+#include "runner/sweep/gridworld_runs.h"
+#include "runner/sweep/merge_hint.h"
+#include "runner/sweep/plan.h"
 
 namespace satsim::app {
 namespace {
@@ -72,7 +72,7 @@ Prepared prepare(const runner::PaperScale& scale, const std::string& data_dir) {
   p.sweeps = runner::paper_sweeps(scale, scenario_data_dir(data_dir) / "sweeps");
   for (const auto& s : p.sweeps) {
     p.plans.push_back(runner::expand_sweep(s.spec));
-    p.scenarios.push_back(runner::load_sweep_scenarios(s.spec, p.plans.back()));
+    p.scenarios.push_back(runner::load_gridworld_sweep_scenarios(s.spec, p.plans.back()));
     p.runs += p.plans.back().runs.size();
   }
   return p;
@@ -149,7 +149,7 @@ void report(const std::vector<std::filesystem::path>& dirs, const std::filesyste
     scale_file.add("bench_paper.toml", runner::paper_scale_toml(scale));
     scale_file.write_to(out);
   }
-  const std::string md = write_paper_report(results, out);
+  const std::string md = runner::write_paper_report(results, out);
   if (print) std::printf("%s", md.c_str());
   std::printf("wrote %s/report.md\n", out.string().c_str());
 }

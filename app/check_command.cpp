@@ -1,11 +1,11 @@
 // satsim check: runs scenario files and compares them with their [expectations]
-// (runner/check.h). Exit 0 all passed, 1 an expectation failed, 2 bad input.
+// (runner/check/check.h). Exit 0 all passed, 1 an expectation failed, 2 bad input.
 
 #include <cstdio>
 
 #include "app/commands.h"
 #include "core/atomic_file.h"
-#include "runner/check.h"
+#include "runner/check/check.h"
 
 namespace satsim::app {
 

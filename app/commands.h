@@ -37,7 +37,7 @@ struct CheckOptions {
   int threads = 0;        // 0 = all cores
   bool quiet = false;
 };
-// Runs each scenario and checks its [expectations] (runner/check.h): 0 all passed,
+// Runs each scenario and checks its [expectations] (runner/check/check.h): 0 all passed,
 // 1 an expectation failed, 2 bad input.
 int check_command(const CheckOptions& options);
 
@@ -49,11 +49,11 @@ struct RenderOptions {
   int width_px = 640;             // snapshot size
   int height_px = 360;
 };
-// Draws snapshots and filmstrips of saved logs without simulating (runner/episode_pictures.h).
+// Draws snapshots and filmstrips of saved logs without simulating (runner/following/episode_pictures.h).
 int render_command(const RenderOptions& options);
 
 struct BenchPaperOptions {
-  int learners = 0;              // 0 = the default scale (runner/sweep_paper.h)
+  int learners = 0;              // 0 = the default scale (runner/paper/sweeps.h)
   int epochs = 0;                // 0 = the default
   std::vector<std::string> sections;  // empty = 4.2 4.3 4.4
   std::string out_dir;           // default: out/bench-paper; with --from: the first --from folder
@@ -93,7 +93,7 @@ struct MergeOptions {
   std::vector<std::string> dirs;  // output folders of one sweep's shards
   std::string out_dir;            // default: the first folder
 };
-// Writes results.csv and report.md of a sweep from its shards (runner/sweep_merge.h).
+// Writes results.csv and report.md of a sweep from its shards (runner/sweep/gridworld_merge.h).
 int merge_command(const MergeOptions& options);
 
 // Threads to use for a request of `requested` (0 = hardware concurrency).

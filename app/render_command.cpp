@@ -14,8 +14,8 @@
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "core/number_text.h"
-#include "runner/episode_pictures.h"
-#include "runner/output_set.h"
+#include "runner/following/episode_pictures.h"
+#include "runner/output/output_set.h"
 #include "sim/car/step_log.h"
 #include "sim/car/step_log_check.h"
 

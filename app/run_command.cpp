@@ -12,21 +12,21 @@
 #include "core/input_error.h"
 #include "core/numerical_error.h"
 #include "core/stop_request.h"
-#include "runner/checkpoint_file.h"
-#include "runner/converged_to.h"
-#include "runner/following_checkpoint.h"
-#include "runner/following_experiment.h"
-#include "runner/following_outputs.h"
-#include "runner/gridworld_checkpoint.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_outputs.h"
-#include "runner/gridworld_pictures.h"
-#include "runner/output_set.h"
-#include "runner/run_folder.h"
-#include "runner/sweep_file.h"
-#include "runner/sweep_following.h"
-#include "runner/sweep_plan.h"
-#include "runner/validate_file.h"
+#include "runner/check/validate_file.h"
+#include "runner/checkpoint/file.h"
+#include "runner/following/checkpoint.h"
+#include "runner/following/experiment.h"
+#include "runner/following/outputs.h"
+#include "runner/gridworld/checkpoint.h"
+#include "runner/gridworld/converged_to.h"
+#include "runner/gridworld/experiment.h"
+#include "runner/gridworld/outputs.h"
+#include "runner/gridworld/pictures.h"
+#include "runner/output/output_set.h"
+#include "runner/output/run_folder.h"
+#include "runner/sweep/file.h"
+#include "runner/sweep/following_runs.h"
+#include "runner/sweep/plan.h"
 
 namespace satsim::app {
 
@@ -188,7 +188,7 @@ int run_command(const RunOptions& options) {
   const bool resuming = !options.resume_dir.empty();
   fs::path out_dir;
   std::string file = options.file;
-  std::string origin;  // the scenario file the outputs record (runner/run_folder.h)
+  std::string origin;  // the scenario file the outputs record (runner/output/run_folder.h)
   config::LoadedScenario loaded;
   std::optional<runner::CheckpointFile> resume;
   try {

@@ -14,15 +14,15 @@
 #include "app/sweep_progress.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
-#include "runner/merge_hint.h"
 #include "runner/mode_dispatch.h"
-#include "runner/output_set.h"
-#include "runner/run_folder.h"
-#include "runner/sweep_emit.h"
-#include "runner/sweep_execution.h"
-#include "runner/sweep_file.h"
-#include "runner/sweep_following.h"
-#include "runner/sweep_plan.h"
+#include "runner/output/output_set.h"
+#include "runner/output/run_folder.h"
+#include "runner/sweep/emit.h"
+#include "runner/sweep/file.h"
+#include "runner/sweep/following_runs.h"
+#include "runner/sweep/gridworld_runs.h"
+#include "runner/sweep/merge_hint.h"
+#include "runner/sweep/plan.h"
 
 namespace satsim::app {
 namespace {
@@ -97,7 +97,7 @@ int sweep_command(const SweepOptions& o) {
   runner::SweepSpec spec;
   runner::SweepPlan plan;
   std::vector<config::GridScenario> scenarios;
-  std::vector<config::FollowingScenario> following;  // a car-following base (runner/sweep_following.h)
+  std::vector<config::FollowingScenario> following;  // a car-following base (runner/sweep/following_runs.h)
   runner::Shard shard;
   try {
     if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
@@ -106,7 +106,7 @@ int sweep_command(const SweepOptions& o) {
     if (plan.mode == runner::kFollowingMode)
       following = runner::load_following_sweep_scenarios(spec, plan);
     else
-      scenarios = runner::load_sweep_scenarios(spec, plan);
+      scenarios = runner::load_gridworld_sweep_scenarios(spec, plan);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

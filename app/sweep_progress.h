@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/progress_line.h"
-#include "runner/sweep_execution.h"
+#include "runner/sweep/gridworld_runs.h"
 
 namespace satsim::app {
 

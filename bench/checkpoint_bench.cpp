@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "config/scenario.h"
-#include "runner/checkpoint_file.h"
-#include "runner/gridworld_checkpoint.h"
+#include "runner/checkpoint/file.h"
+#include "runner/gridworld/checkpoint.h"
 
 using namespace satsim;
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "config/scenario.h"
-#include "runner/gridworld_experiment.h"
+#include "runner/gridworld/experiment.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Decisions per second of the pedal's training in C++, for bench/python_bench.py's PedalEnv
-// comparison: train_pedal itself (runner/following_training.cpp: the env, its recorder with
+// comparison: train_pedal itself (runner/following/training.cpp: the env, its recorder with
 // metrics and the 10 Hz training log) and the same loop without a recorder (what
 // satsim.PedalEnv steps), on scenarios/following/default.toml's training segment, one hour
 // simulated. Items per second = decisions per second on one core.
@@ -11,9 +11,9 @@
 #include "config/scenario.h"
 #include "learner/policy.h"
 #include "learner/satisficing_learner.h"
-#include "runner/following_env.h"
-#include "runner/following_experiment.h"
-#include "runner/following_training.h"
+#include "runner/following/env.h"
+#include "runner/following/experiment.h"
+#include "runner/following/training.h"
 #include "sim/car/sensors.h"
 
 namespace {

@@ -19,7 +19,9 @@ if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/satsim/scenarios)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_BINARY_DIR}/share/satsim/scenarios SYMBOLIC)
 endif()
 
-set(SATSIM_LIBRARIES core learner gridworld car render config runner)
+# runner is one library a folder (runner/CMakeLists.txt); satsim::runner is all of them.
+set(SATSIM_LIBRARIES core learner gridworld car render config runner runner_stats runner_pool runner_checkpoint
+  runner_output runner_gridworld runner_following runner_sweep runner_paper runner_dispatch runner_check)
 foreach(lib ${SATSIM_LIBRARIES})
   set_target_properties(satsim_${lib} PROPERTIES EXPORT_NAME ${lib})
   add_library(satsim::${lib} ALIAS satsim_${lib})

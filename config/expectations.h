@@ -1,6 +1,6 @@
 #pragma once
 // Expectations of a scenario: bands on the metrics of its summary.json and golden
-// hashes of its output files, checked by `satsim check` (runner/check.h).
+// hashes of its output files, checked by `satsim check` (runner/check/check.h).
 //
 //   [expectations]
 //   "algorithms.satisficing.steady_collisions" = { min = 0.0, max = 2.0 }

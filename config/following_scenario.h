@@ -67,7 +67,7 @@ struct PhaseSpec {
   double reversal_margin_share = 0.1;
 };
 
-// The learner and how its decisions map onto the car (runner/following_training.h).
+// The learner and how its decisions map onto the car (runner/following/training.h).
 struct FollowingLearnerSpec {
   learner::LearnerParams params;       // alpha constant 0.1 and G = L = 1 by default (Section 5.1)
   double train_hold_s = 0.66;          // minimum hold of a decision in training (Section 5.1)
@@ -87,7 +87,7 @@ struct FollowingLearnerSpec {
 struct OutputSpec {
   double log_rate_hz = 10.0;           // per-step CSV rows per simulated second; 0 = every physics step
   bool segment_logs = true;            // one CSV per test segment (the training log is always written)
-  bool figures = true;                 // pictures/ training curve, policy map, danger time (runner/following_figures.h)
+  bool figures = true;                 // pictures/ training curve, policy map, danger time (runner/following/figures.h)
   double checkpoint_every_s = 60.0;    // `satsim run`: a checkpoint at most this often (wall seconds), at the
                                        // boundaries after training and after a subject; 0 = only on a stop
 };

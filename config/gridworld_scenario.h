@@ -56,10 +56,10 @@ struct GridScenario {
   learner::LearnerParams learner;
   GridExperimentParams experiment;
   TableOutput tables = TableOutput::First;
-  bool pictures = true;               // pictures/*.png of learner 0 of world 0 (runner/gridworld_pictures.h)
-  bool figures = true;                // pictures/learning_curves.png (runner/gridworld_figures.h)
+  bool pictures = true;               // pictures/*.png of learner 0 of world 0 (runner/gridworld/pictures.h)
+  bool figures = true;                // pictures/learning_curves.png (runner/gridworld/figures.h)
   double checkpoint_every_s = 60.0;   // `satsim run`: a checkpoint at most this often (wall seconds); 0 = only
-                                      // on a stop. Does not change any result (runner/gridworld_checkpoint.h)
+                                      // on a stop. Does not change any result (runner/gridworld/checkpoint.h)
   Expectations expectations;         // checked by `satsim check`, not by `satsim run`
 };
 

@@ -101,7 +101,7 @@ FollowingEstimate estimate_following(const FollowingScenario& s) {
   // Steps as the runner counts them: llround(duration / dt_s) (sim/car/pedal_env.cpp).
   if (trains) e.train_steps = std::round(s.phases.train_duration_s / dt);
   if (tests) e.test_steps = 2.0 * s.phases.subjects * std::round(s.phases.test_duration_s / dt);
-  // Rows every log_every_steps steps (runner/following_recorder.h), the header and one spare.
+  // Rows every log_every_steps steps (runner/following/recorder.h), the header and one spare.
   const double every = s.output.log_rate_hz <= 0 ? 1 : std::max(1.0, std::round(1.0 / (s.output.log_rate_hz * dt)));
   if (trains) e.log_rows += std::floor(e.train_steps / every) + 2;
   if (tests && s.output.segment_logs)

@@ -38,7 +38,7 @@ inline constexpr double kMaxLearningEpochs = 1e11;
 inline constexpr double kMaxRenderedSnapshots = 1e4;
 
 // Gridworld pictures draw every cell 8 px or more, at most 8192 px across: worlds up to
-// this many cells wide and high fit (runner/gridworld_pictures.h checks the same rule).
+// this many cells wide and high fit (runner/gridworld/pictures.h checks the same rule).
 inline constexpr int kMaxPictureWidthCells = 1008;
 inline constexpr int kMaxPictureHeightCells = 1016;
 

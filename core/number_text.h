@@ -2,7 +2,7 @@
 // Numbers as text, C locale, so the bytes depend only on the value: the shortest text that
 // reads back as the same double (CSV tables, sweep plans), or a fixed count of significant
 // digits (messages, table files). Report tables round instead (report_number,
-// runner/report_text.h); the step log's rows format in place for speed (sim/car/step_log.h).
+// runner/stats/report_text.h); the step log's rows format in place for speed (sim/car/step_log.h).
 
 #include <charconv>
 #include <cstdio>

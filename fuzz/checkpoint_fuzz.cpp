@@ -8,9 +8,9 @@
 
 #include "config/scenario.h"
 #include "core/input_error.h"
-#include "runner/checkpoint_file.h"
-#include "runner/following_checkpoint.h"
-#include "runner/gridworld_checkpoint.h"
+#include "runner/checkpoint/file.h"
+#include "runner/following/checkpoint.h"
+#include "runner/gridworld/checkpoint.h"
 
 namespace {
 const char* kCatalogue = SATSIM_SOURCE_DIR "/tests/catalogue";

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "core/input_error.h"
-#include "runner/sweep_results.h"
+#include "runner/sweep/gridworld_results.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "core/input_error.h"
-#include "runner/sweep_file.h"
-#include "runner/sweep_plan.h"
+#include "runner/sweep/file.h"
+#include "runner/sweep/plan.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

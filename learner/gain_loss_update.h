@@ -30,7 +30,7 @@ struct GainLossStep {
 
 // The step of epoch t: alpha_t = params.alpha.at(t), H_t = tremble_scale(params, t). The
 // only state of a G/L learner besides its tables is this position in the schedules, so
-// saving the tables and the epoch saves the learner (runner/gridworld_checkpoint.h).
+// saving the tables and the epoch saves the learner (runner/gridworld/checkpoint.h).
 inline GainLossStep gain_loss_step(const LearnerParams& params, std::uint64_t epoch) {
   return {params.alpha.at(epoch), params.gamma, tremble_scale(params, epoch), params.caution_q};
 }

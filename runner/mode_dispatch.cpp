@@ -2,12 +2,14 @@
 
 #include <variant>
 
-#include "runner/following_experiment.h"
-#include "runner/following_outputs.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_outputs.h"
-#include "runner/sweep_following.h"
-#include "runner/sweep_results.h"
+#include "runner/following/experiment.h"
+#include "runner/following/outputs.h"
+#include "runner/gridworld/experiment.h"
+#include "runner/gridworld/outputs.h"
+#include "runner/sweep/following_runs.h"
+#include "runner/sweep/gridworld_merge.h"
+#include "runner/sweep/gridworld_runs.h"
+#include "runner/sweep/results.h"
 
 namespace satsim::runner {
 
@@ -35,7 +37,7 @@ void load_sweep_run_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
   if (plan.mode == kFollowingMode)
     (void)load_following_sweep_scenarios(spec, plan);
   else
-    (void)load_sweep_scenarios(spec, plan);
+    (void)load_gridworld_sweep_scenarios(spec, plan);
 }
 
 SweepTables merge_sweep(const std::vector<std::filesystem::path>& dirs) {

@@ -1,7 +1,7 @@
 #pragma once
 // The one place in runner/ that chooses between the modes, gridworld and car-following.
 // Everything else in runner/ belongs to one mode or to neither, so a mode's code reads and
-// changes without the other's; tests/runner/mode_includes_test.sh keeps it so. A caller with
+// changes without the other's; tests/runner/layering_test.py keeps it so. A caller with
 // a scenario of either kind asks here, and gets its mode's answer.
 
 #include <filesystem>
@@ -9,9 +9,9 @@
 #include "config/scenario.h"
 #include <vector>
 
-#include "runner/sweep_file.h"
-#include "runner/sweep_merge.h"
-#include "runner/sweep_plan.h"
+#include "runner/sweep/file.h"
+#include "runner/sweep/gridworld_merge.h"
+#include "runner/sweep/plan.h"
 
 namespace satsim::runner {
 

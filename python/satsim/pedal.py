@@ -35,7 +35,7 @@ class PedalEnv(EnvLifecycle, _satsim._PedalEnvCore):
       ``satsim.InputError``); ``set`` overrides its keys as ``satsim run --set`` does.
     - ``segment``: ``"training"`` (the runner's training segment: its trainer, hold and duration) or
       ``("subject", i, "haptic" | "passive")`` (subject i's test segment, 1 <= i <= phases.test.subjects).
-      The model and seeds are the runner's own (runner/following_env.h); the passive segment is the one
+      The model and seeds are the runner's own (runner/following/env.h); the passive segment is the one
       the runner drives with action 0 throughout.
     - Action: the haptic level, ``action_space = Discrete(3)`` (0 no force, 1 small, 2 large), held for
       one decision (at least the scenario's hold, until the state bin changes, at most max_hold_s).

@@ -23,8 +23,8 @@
 #include "python/src/bindings.h"
 #include "render/gridworld_picture.h"
 #include "render/renderer.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_pictures.h"
+#include "runner/gridworld/experiment.h"
+#include "runner/gridworld/pictures.h"
 #include "sim/gridworld/grid_world.h"
 
 namespace py = pybind11;
@@ -169,7 +169,7 @@ class GridWorldCore {
   }
 
   // The world, the agent and the episode's path as an RGB array (H, W, 3) uint8, drawn by
-  // render::render_gridworld as runner/gridworld_pictures.cpp draws a policy picture.
+  // render::render_gridworld as runner/gridworld/pictures.cpp draws a policy picture.
   py::array_t<std::uint8_t> render_rgb() {
     if (!renderer_) renderer_ = std::make_unique<render::Renderer>(64, 64);
     const grid::GridMap& map = world_->map();

@@ -3,7 +3,7 @@
 // satsim.TryEveryActionFirst, the behaviour policy of the runner's pedal training
 // (learner/policy.h), which draws from the learner's `rng`.
 //
-// Streams, as the runner's learner of seed s (runner/gridworld_experiment.cpp):
+// Streams, as the runner's learner of seed s (runner/gridworld/experiment.cpp):
 // act/update draw from Rng(derive_named_seed(s, "learn")) (the `rng` attribute; pass
 // rng= to share a stream with an environment instead) and test_action from
 // Rng(derive_named_seed(s, "test")), so test trials never perturb learning.

@@ -1,6 +1,6 @@
 // _PedalEnvCore: the C++ half of satsim.PedalEnv (python/satsim/pedal.py adds the spaces and
 // Gymnasium's attributes). The environment is sim/car/pedal_env.h's PedalEnv itself, its
-// model and seeds those of runner/following_env.h, exactly as `satsim run` builds them for
+// model and seeds those of runner/following/env.h, exactly as `satsim run` builds them for
 // the training segment (train_pedal) or a subject's test segment (run_subject).
 //
 // Segments and episodes: a PedalEnv segment holds episodes; an EndEpisode collision ends one
@@ -30,9 +30,9 @@
 #include "python/src/bindings.h"
 #include "render/car_scene.h"
 #include "render/renderer.h"
-#include "runner/following_env.h"
-#include "runner/following_experiment.h"
-#include "runner/following_training.h"
+#include "runner/following/env.h"
+#include "runner/following/experiment.h"
+#include "runner/following/training.h"
 #include "sim/car/pedal_env.h"
 #include "sim/car/sensors.h"
 

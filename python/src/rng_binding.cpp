@@ -7,7 +7,7 @@
 
 #include "core/rng.h"
 #include "python/src/bindings.h"
-#include "runner/gridworld_experiment.h"
+#include "runner/gridworld/experiment.h"
 
 namespace py = pybind11;
 

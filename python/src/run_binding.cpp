@@ -13,14 +13,14 @@
 #include "config/scenario.h"
 #include "core/input_error.h"
 #include "python/src/bindings.h"
-#include "runner/following_experiment.h"
-#include "runner/following_outputs.h"
-#include "runner/gridworld_experiment.h"
-#include "runner/gridworld_outputs.h"
-#include "runner/gridworld_pictures.h"
-#include "runner/output_set.h"
-#include "runner/run_folder.h"
-#include "runner/validate_file.h"
+#include "runner/check/validate_file.h"
+#include "runner/following/experiment.h"
+#include "runner/following/outputs.h"
+#include "runner/gridworld/experiment.h"
+#include "runner/gridworld/outputs.h"
+#include "runner/gridworld/pictures.h"
+#include "runner/output/output_set.h"
+#include "runner/output/run_folder.h"
 
 namespace py = pybind11;
 

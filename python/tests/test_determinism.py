@@ -10,7 +10,7 @@ import satsim
 
 
 def python_replication(scenario, algorithm_class, learner_index, epochs, **learner_kw):
-    """The runner's learning loop (runner/gridworld_experiment.cpp train_and_test) in Python."""
+    """The runner's learning loop (runner/gridworld/experiment.cpp train_and_test) in Python."""
     env = satsim.GridWorldEnv(scenario)
     seed = satsim.learner_seed(env.scenario_seed, 0, learner_index)
     agent = algorithm_class(env.observation_space.n, 4, seed=seed, **learner_kw)

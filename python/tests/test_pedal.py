@@ -1,5 +1,5 @@
 """satsim.PedalEnv: API shape, determinism, errors, and bit-for-bit agreement with `satsim run`'s
-pedal training (runner/following_training.cpp train_pedal)."""
+pedal training (runner/following/training.cpp train_pedal)."""
 
 import numpy as np
 import pytest

@@ -189,7 +189,7 @@ std::vector<CommandCase> command_cases() {
       {"render logs/ok.csv --out {T}/out --width 16 --height 8192",
        "<command line>: --height: a snapshot of 16 x 8192 px is out of proportion: the height must be within width "
        "/ 20 .. 3 x width"},
-      // A run replaces its folder whole (runner/run_folder.h): never an input, a system folder,
+      // A run replaces its folder whole (runner/output/run_folder.h): never an input, a system folder,
       // a folder of other files or, without --force, another scenario file's run.
       {"run {T}/x/scenario.toml --out {T}/x --quiet",
        "<command line>: --out: {T}/x holds the input {T}/x/scenario.toml, which the run would replace; give "

@@ -1,6 +1,6 @@
-// runner/check.h: metric paths into summary.json, hashes, and the in-place rewrite
+// runner/check/check.h: metric paths into summary.json, hashes, and the in-place rewrite
 // of expected hashes.
-#include "runner/check.h"
+#include "runner/check/check.h"
 
 #include <filesystem>
 

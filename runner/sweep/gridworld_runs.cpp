@@ -1,0 +1,152 @@
+#include "runner/sweep/gridworld_runs.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include "config/scenario.h"
+#include "core/atomic_file.h"
+#include "core/number_text.h"
+#include "runner/gridworld/outputs.h"
+#include "runner/output/run_folder.h"
+#include "runner/sweep/eta.h"
+#include "runner/sweep/gridworld_results.h"
+#include "runner/sweep/jobs.h"
+
+namespace satsim::runner {
+
+std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
+  std::string out = "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
+  for (const auto& r : results)
+    for (const auto& w : r.worlds)
+      out += std::string(learner::algorithm_name(r.algorithm)) + ',' + std::to_string(w.world) + ',' +
+             std::to_string(w.obstacles) + ',' + std::to_string(w.shortest_path) + ',' +
+             shortest_number(w.steady_path_length) + ',' + shortest_number(w.steady_collisions) + ',' +
+             std::to_string(w.convergence_epoch) + '\n';
+  return out;
+}
+
+std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
+  std::string out;
+  for (const char* column : kSweepAlgorithmsColumns) (out += out.empty() ? "" : ",") += column;
+  out += '\n';
+  for (const auto& r : results)
+    out += std::string(learner::algorithm_name(r.algorithm)) + ',' + shortest_number(r.steady_path_length) + ',' +
+           shortest_number(r.steady_collisions) + ',' + shortest_number(r.steady_reached_fraction) + ',' +
+           shortest_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
+           std::to_string(r.worlds.size()) + ',' + std::to_string(r.env_steps) + ',' +
+           std::to_string(r.capped_epochs) + ',' + std::to_string(r.test_trials) + ',' +
+           std::to_string(r.capped_test_trials) + ',' + shortest_number(r.steady_path_length_ci95) + ',' +
+           shortest_number(r.steady_collisions_ci95) + '\n';
+  return out;
+}
+
+std::vector<config::GridScenario> load_gridworld_sweep_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
+  std::vector<config::GridScenario> out;
+  out.reserve(plan.runs.size());
+  for (const auto& run : plan.runs) {
+    auto loaded = load_sweep_run(spec, run);
+    auto* grid = std::get_if<config::GridScenario>(&loaded.spec);
+    if (grid == nullptr)
+      throw InputError({spec.file, 0, 0}, "base", "is not a gridworld scenario (see runner/sweep/following_runs.h)");
+    out.push_back(std::move(*grid));
+  }
+  return out;
+}
+
+std::string run_marker(const SweepRun& run, const config::GridScenario& scenario) {
+  const std::string effective = config::effective_scenario_toml(config::ScenarioSpec(scenario));
+  return "run = \"" + run.id + "\"\nscenario = \"" + hex64(fnv1a64(effective)) + "\"\n";
+}
+
+namespace {
+
+// Learners of a run in all: its progress unit.
+std::size_t learners_of(const config::GridScenario& s) {
+  return s.algorithms.size() * static_cast<std::size_t>(s.random_world ? s.worlds : 1) *
+         static_cast<std::size_t>(s.experiment.learners);
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const SweepPlan& plan, const std::vector<config::GridScenario>& scenarios,
+                       const std::filesystem::path& dir, const SweepRunOptions& options) {
+  return run_sweeps({{&plan, &scenarios, dir}}, options);
+}
+
+SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  struct Pending {
+    const SweepPart* part;
+    std::size_t index;
+    std::string marker;
+  };
+  SweepSummary summary;
+  std::vector<Pending> pending;
+  std::size_t offset = 0;
+  for (const auto& part : parts) {
+    std::filesystem::create_directories(part.dir / "runs");
+    write_file_atomic(part.dir / "sweep_plan.toml", plan_toml(*part.plan));
+    for (const auto& run : part.plan->runs) {
+      if (!options.shard.contains(offset + run.index)) continue;
+      ++summary.in_shard;
+      std::string marker = run_marker(run, (*part.scenarios)[run.index]);
+      if (run_finished(part.dir / "runs" / run.id, marker))
+        ++summary.skipped;
+      else
+        pending.push_back({&part, run.index, std::move(marker)});
+    }
+    offset += part.plan->runs.size();
+  }
+
+  std::atomic<std::uint64_t> steps{0};
+  std::atomic<std::size_t> learners_done{0};
+  std::size_t learners_total = 0;
+  std::vector<SweepEta::Run> eta_runs;
+  for (const Pending& p : pending) {
+    const auto& scenario = (*p.part->scenarios)[p.index];
+    learners_total += learners_of(scenario);
+    eta_runs.push_back({scenario.algorithms, learners_of(scenario) / std::max<std::size_t>(1, scenario.algorithms.size())});
+  }
+  SweepEta eta(std::move(eta_runs), options.threads);
+  const auto seconds = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::function<void(const SweepProgress&)> progress;
+  if (options.progress)
+    progress = [&](const SweepProgress& runs) {
+      SweepProgress p = runs;
+      p.learners_done = learners_done.load();
+      p.learners_total = learners_total;
+      p.eta_s = eta.eta_s();
+      options.progress(p);
+    };
+  run_sweep_jobs(
+      pending.size(), options.threads,
+      [&](std::size_t k, int threads) {
+        const Pending& p = pending[k];
+        const auto& scenario = (*p.part->scenarios)[p.index];
+        ExperimentOptions eo;
+        eo.threads = threads;
+        std::size_t counted = 0;  // this run's learners in learners_done
+        eta.start(k, seconds(), threads);
+        eo.progress = [&](std::size_t done, std::size_t) {
+          learners_done.fetch_add(done - counted);
+          counted = done;
+          eta.report(k, done, seconds());
+        };
+        const auto results = run_grid_experiment(scenario, eo);
+        learners_done.fetch_add(learners_of(scenario) - counted);
+        auto files = gridworld_outputs(scenario, results);
+        files.add("sweep_worlds.csv", sweep_worlds_csv(results));
+        files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
+        files.add("done", p.marker);  // a folder with `done` holds the whole run
+        replace_folder(p.part->dir / "runs" / p.part->plan->runs[p.index].id, files);  // whole, never mixed
+        for (const auto& r : results) steps.fetch_add(r.env_steps);
+      },
+      progress, start);
+  summary.ran = pending.size();
+  summary.env_steps = steps.load();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace satsim::runner

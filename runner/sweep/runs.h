@@ -1,0 +1,45 @@
+#pragma once
+// What the sweep executors of both modes share (runner/sweep/gridworld_runs.h,
+// runner/sweep/following_runs.h): how they are asked to run, how they report progress and
+// what they did, and whether a run's folder already holds it (its `done` marker).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "runner/sweep/plan.h"
+
+namespace satsim::runner {
+
+struct SweepProgress {
+  std::size_t done = 0;      // runs finished in this call
+  std::size_t pending = 0;   // runs this call has to run
+  double elapsed_s = 0;
+  // Gridworld sweeps: learners finished and in all of this call's runs, so that progress
+  // moves within a run too (0 and 0 for car-following sweeps).
+  std::size_t learners_done = 0, learners_total = 0;
+  // Gridworld sweeps: seconds left, weighted by each algorithm's measured cost per learner
+  // (runner/sweep/eta.h); empty until a learner has been measured, or for car-following.
+  std::optional<double> eta_s = std::nullopt;
+};
+
+struct SweepRunOptions {
+  int threads = 1;
+  Shard shard;
+  // Called from the calling thread about every 200 ms and once at the end.
+  std::function<void(const SweepProgress&)> progress;
+};
+
+struct SweepSummary {
+  std::size_t in_shard = 0, ran = 0, skipped = 0;
+  std::uint64_t env_steps = 0;  // of the runs run now
+  double wall_s = 0;
+};
+
+// Whether `run_dir` holds a finished run whose `done` file is exactly `marker` (each mode
+// writes its marker from the run's id and the hash of its effective scenario).
+bool run_finished(const std::filesystem::path& run_dir, const std::string& marker);
+
+}  // namespace satsim::runner

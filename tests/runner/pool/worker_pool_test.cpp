@@ -1,0 +1,186 @@
+// The one worker pool (runner/pool/worker_pool.h): every job once on any thread count, the
+// lowest-numbered failing job's error whatever the order in time, the stop condition, and
+// a supervisor that throws. Orders in time are forced through flags the jobs wait on,
+// never hoped for with sleeps; the waits are bounded so a broken pool fails, not hangs.
+#include "runner/pool/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace satsim::runner {
+namespace {
+
+// A flag one job raises and another waits for (at most a minute: a safety net, not a timing).
+class Flag {
+ public:
+  void raise() {
+    {
+      std::lock_guard lock(m_);
+      up_ = true;
+    }
+    cv_.notify_all();
+  }
+  bool wait() {
+    std::unique_lock lock(m_);
+    return cv_.wait_for(lock, std::chrono::minutes(1), [&] { return up_; });
+  }
+  bool up() {
+    std::lock_guard lock(m_);
+    return up_;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool up_ = false;
+};
+
+TEST(WorkerPool, EveryJobRunsExactlyOnceOnAnyThreadCount) {
+  for (int threads : {1, 2, 4}) {
+    for (std::size_t count : {1u, 2u, 10u, 100u}) {
+      std::vector<std::atomic<int>> runs(count);
+      std::vector<std::size_t> supervised;
+      PoolLoop loop;
+      loop.supervise = [&](std::size_t done) { supervised.push_back(done); };
+      run_jobs(count, threads, [&](std::size_t k) { ++runs[k]; }, loop);
+      for (std::size_t k = 0; k < count; ++k) EXPECT_EQ(runs[k].load(), 1) << threads << " threads, job " << k;
+      ASSERT_FALSE(supervised.empty());
+      EXPECT_EQ(supervised.back(), count) << "the last call, after the workers, sees every job done";
+    }
+  }
+}
+
+TEST(WorkerPool, ZeroJobsRunNothingAndSuperviseOnce) {
+  for (int threads : {1, 2}) {
+    int jobs = 0;
+    std::vector<std::size_t> supervised;
+    PoolLoop loop;
+    loop.supervise = [&](std::size_t done) { supervised.push_back(done); };
+    run_jobs(0, threads, [&](std::size_t) { ++jobs; }, loop);
+    EXPECT_EQ(jobs, 0);
+    EXPECT_EQ(supervised, std::vector<std::size_t>{0});
+  }
+}
+
+TEST(WorkerPool, WorkersAreAtLeastOneAndAtMostTheJobs) {
+  EXPECT_EQ(pool_workers(0, 4), 1);
+  EXPECT_EQ(pool_workers(3, 8), 3);
+  EXPECT_EQ(pool_workers(10, 2), 2);
+  EXPECT_EQ(pool_workers(10, 0), 1);
+}
+
+// Jobs 3 and 7 throw. On more than one thread job 7 throws first in time: job 3 waits until
+// the worker that ran job 7 comes back for its next job (its error is then recorded). On
+// one thread job 3 runs first and cannot wait for job 7, which comes after it.
+TEST(WorkerPool, TheLowestNumberedFailingJobsErrorWinsWhateverTheOrderInTime) {
+  for (int threads : {1, 2, 4}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    std::vector<std::atomic<int>> runs(10);
+    std::atomic<std::thread::id> seven_thread{};
+    Flag seven_recorded;
+    bool waited = false;
+    PoolLoop loop;
+    loop.stop = [&] {
+      // Checked before a worker takes a job: from job 7's worker, after it failed.
+      if (seven_thread.load() == std::this_thread::get_id()) seven_recorded.raise();
+      return false;
+    };
+    std::string error = "no error";
+    try {
+      run_jobs(
+          10, threads,
+          [&](std::size_t k) {
+            ++runs[k];
+            if (k == 3) {
+              if (threads > 1) waited = seven_recorded.wait();
+              throw std::runtime_error("job 3");
+            }
+            if (k == 7) {
+              seven_thread = std::this_thread::get_id();
+              throw std::runtime_error("job 7");
+            }
+          },
+          loop);
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(error, "job 3");
+    if (threads > 1) {
+      EXPECT_TRUE(waited) << "job 7 threw first";
+    }
+    for (std::size_t k = 0; k <= 3; ++k) EXPECT_EQ(runs[k].load(), 1) << "job " << k << " is below the failure";
+    for (std::size_t k = 4; k < 10; ++k) EXPECT_LE(runs[k].load(), 1) << "job " << k;
+    if (threads == 1) {
+      for (std::size_t k = 4; k < 10; ++k) EXPECT_EQ(runs[k].load(), 0) << "job " << k << " is skipped";
+    }
+  }
+}
+
+TEST(WorkerPool, NoJobStartsOnceTheStopConditionHolds) {
+  for (int threads : {1, 2, 4}) {
+    std::vector<std::atomic<int>> runs(50);
+    std::atomic<bool> stop{false};
+    PoolLoop loop;
+    loop.stop = [&] { return stop.load(); };
+    run_jobs(
+        50, threads,
+        [&](std::size_t k) {
+          ++runs[k];
+          if (k == 2) stop = true;
+        },
+        loop);
+    for (std::size_t k = 0; k <= 2; ++k) EXPECT_EQ(runs[k].load(), 1) << threads << " threads, job " << k;
+    int ran = 0;
+    for (auto& r : runs) {
+      EXPECT_LE(r.load(), 1);
+      ran += r.load();
+    }
+    // On one thread the order is fixed: nothing after job 2. On more, other workers may have
+    // run ahead before job 2 raised the stop, so only "at most once" holds.
+    if (threads == 1) {
+      EXPECT_EQ(ran, 3);
+    }
+  }
+}
+
+// The supervisor throws while every worker is inside a job (the jobs wait for it): the
+// exception propagates from run_jobs, and only after every job that started has ended.
+TEST(WorkerPool, ASupervisorErrorJoinsTheWorkersAndPropagates) {
+  for (int threads : {1, 2, 4}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    std::atomic<int> started{0}, ended{0};
+    Flag supervisor_threw;
+    PoolLoop loop;
+    loop.supervise = [&](std::size_t) {
+      supervisor_threw.raise();
+      throw std::runtime_error("checkpoint not written");
+    };
+    std::string error = "no error";
+    try {
+      run_jobs(
+          1000, threads,
+          [&](std::size_t) {
+            ++started;
+            EXPECT_TRUE(supervisor_threw.wait());
+            ++ended;
+          },
+          loop);
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(error, "checkpoint not written");
+    EXPECT_EQ(started.load(), ended.load()) << "no job is still running";
+    EXPECT_GE(started.load(), 1);
+  }
+}
+
+}  // namespace
+}  // namespace satsim::runner
