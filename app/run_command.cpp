@@ -14,18 +14,9 @@
 #include "core/stop_request.h"
 #include "runner/check/validate_file.h"
 #include "runner/checkpoint/file.h"
-#include "runner/following/checkpoint.h"
-#include "runner/following/experiment.h"
-#include "runner/following/outputs.h"
-#include "runner/gridworld/checkpoint.h"
-#include "runner/gridworld/converged_to.h"
-#include "runner/gridworld/experiment.h"
-#include "runner/gridworld/outputs.h"
-#include "runner/gridworld/pictures.h"
-#include "runner/output/output_set.h"
+#include "runner/mode_dispatch.h"
 #include "runner/output/run_folder.h"
 #include "runner/sweep/file.h"
-#include "runner/sweep/following_runs.h"
 #include "runner/sweep/plan.h"
 
 namespace satsim::app {
@@ -51,118 +42,24 @@ std::vector<config::Override> parse_overrides(const std::vector<std::string>& te
   return out;
 }
 
-// Learners of a gridworld run on stderr (app/progress_line.h), the ETA weighted by the
-// measured cost of each algorithm.
-std::function<void(std::size_t, std::size_t)> learner_progress(ProgressMode mode, std::size_t algorithms) {
-  auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
-  if (!line->enabled() || algorithms == 0) return {};
-  auto eta = std::make_shared<std::optional<LearnerEta>>();
-  const auto origin = std::chrono::steady_clock::now();
-  return [line, eta, algorithms, origin](std::size_t done, std::size_t total) {
-    const std::size_t per = total / algorithms;
-    if (!*eta) eta->emplace(algorithms, per);
-    // Algorithms train one after another: done = a * per + (a's finished learners); a
-    // finished algorithm is reported as itself (per of per), not as the next one at 0.
-    const std::size_t a = done == 0 || per == 0 ? 0 : (done - 1) / per;
-    (*eta)->observe(a, done - a * per,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count());
-    line->show(done, total, "learners", (*eta)->eta());
-  };
-}
-
-std::function<void(std::size_t, std::size_t)> subject_progress(ProgressMode mode) {
+// A run's progress on stderr (app/progress_line.h). Units trained in groups one after
+// another (a gridworld run's algorithms) get an ETA weighted by each group's measured cost.
+std::function<void(std::size_t, std::size_t)> run_progress(ProgressMode mode, const runner::RunProgressUnit& unit) {
   auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
   if (!line->enabled()) return {};
-  return [line](std::size_t done, std::size_t total) { line->show(done, total, "subjects tested"); };
-}
-
-void run_grid(const config::GridScenario& grid, const RunOptions& options, const std::filesystem::path& out_dir,
-              const std::string& origin, const runner::CheckpointFile* resume) {
-  runner::ExperimentOptions eo;
-  eo.threads = resolve_threads(options.threads);
-  eo.progress = learner_progress(progress_mode(options.progress, options.quiet), grid.algorithms.size());
-  eo.checkpoint_out = out_dir;
-  eo.checkpoint_every_s = grid.checkpoint_every_s;
-  runner::GridCheckpoint state;
-  if (resume != nullptr) {
-    state = runner::decode_grid_checkpoint(resume->payload, runner::checkpoint_state_path(out_dir).string(),
-                                           runner::grid_checkpoint_shape(grid));
-    eo.resume = &state;
-  }
-  if ((grid.pictures && grid.tables != config::TableOutput::None) || grid.figures)
-    runner::check_picture_renderer();  // fail now, not after the whole training run
-  const auto results = runner::run_grid_experiment(grid, eo);
-  runner::OutputSet files = runner::gridworld_outputs(grid, results);
-  files.add(runner::kOriginFile, origin + "\n");
-  runner::replace_folder(out_dir, files);
-  for (const auto& r : results)
-    std::printf("%-18s steady path %.1f  collisions %.3f  %s  (%.1f s)\n",
-                std::string(learner::algorithm_name(r.algorithm)).c_str(), r.steady_path_length,
-                r.steady_collisions, runner::convergence_text(r).c_str(), r.wall_seconds);
-}
-
-void run_following(const config::FollowingScenario& s, const RunOptions& options,
-                   const std::filesystem::path& out_dir, const std::string& origin,
-                   const runner::CheckpointFile* resume) {
-  runner::FollowingOptions fo;
-  fo.threads = resolve_threads(options.threads);
-  fo.progress = subject_progress(progress_mode(options.progress, options.quiet));
-  fo.checkpoint_out = out_dir;
-  fo.checkpoint_every_s = s.output.checkpoint_every_s;
-  runner::FollowingCheckpoint state;
-  if (resume != nullptr) {
-    state = runner::decode_following_checkpoint(resume->payload, runner::checkpoint_state_path(out_dir).string(), s,
-                                                out_dir);
-    fo.resume = &state;
-  }
-  const runner::FollowingResult r = runner::run_following(s, fo);
-  runner::OutputSet files = runner::following_outputs(s, r);
-  files.add(runner::kOriginFile, origin + "\n");
-  runner::replace_folder(out_dir, files);
-  if (r.training)
-    std::printf("trained %.0f s on driver 0: %llu decisions, %llu collisions, policy applies force in %zu of 81 "
-                "states\n",
-                r.training->metrics.duration_s, static_cast<unsigned long long>(r.training->decisions),
-                static_cast<unsigned long long>(r.training->metrics.collisions),
-                static_cast<std::size_t>(r.policy.states_not_choosing(runner::kNoForce)));
-  if (!r.subjects.empty()) {
-    double hd = 0, pd = 0, hn = 0, pn = 0;
-    int better = 0;
-    for (const auto& sr : r.subjects) {
-      hd += static_cast<double>(sr.haptic.danger_steps);
-      pd += static_cast<double>(sr.passive.danger_steps);
-      hn += static_cast<double>(sr.haptic.steps);
-      pn += static_cast<double>(sr.passive.steps);
-      better += sr.haptic.danger_fraction < sr.passive.danger_fraction ? 1 : 0;
-    }
-    const double h = hn > 0 ? hd / hn : 0, p = pn > 0 ? pd / pn : 0;
-    std::printf("imminent danger (headway < %.2g s): haptic %.4f, passive %.4f, reduction %.1f %% "
-                "(Wilcoxon p = %.3g), %d of %zu subjects better\n",
-                s.danger_headway_s, h, p, p > 0 ? 100.0 * (1.0 - h / p) : 0.0, r.wilcoxon.p_two_sided, better,
-                r.subjects.size());
-  }
-  std::printf("wall %.1f s\n", r.wall_seconds);
-}
-
-const char* mode_name(const config::ScenarioSpec& spec) {
-  return std::holds_alternative<config::GridScenario>(spec) ? "gridworld" : "car_following";
-}
-
-// "12 of 120 learners finished, 2 saved mid-way" or "training saved, 5 of 12 subjects finished".
-std::string checkpoint_contents(const config::ScenarioSpec& spec, const std::filesystem::path& out_dir) {
-  const runner::CheckpointFile f =
-      runner::read_checkpoint_for(out_dir, mode_name(spec), runner::scenario_hash(spec));
-  const std::string file = runner::checkpoint_state_path(out_dir).string();
-  if (const auto* grid = std::get_if<config::GridScenario>(&spec)) {
-    const runner::GridCheckpointShape shape = runner::grid_checkpoint_shape(*grid);
-    const std::size_t learners = shape.learners;
-    const auto n = runner::count_learners(runner::decode_grid_checkpoint(f.payload, file, shape));
-    return std::to_string(n.finished) + " of " + std::to_string(learners * grid->algorithms.size()) +
-           " learners finished, " + std::to_string(n.in_progress) + " saved mid-way; no output written yet";
-  }
-  const auto& s = std::get<config::FollowingScenario>(spec);
-  const runner::FollowingCheckpoint c = runner::decode_following_checkpoint(f.payload, file, s, out_dir);
-  return runner::describe_following_checkpoint(c, s);
+  if (unit.groups == 0)
+    return [line, noun = unit.noun](std::size_t done, std::size_t total) { line->show(done, total, noun); };
+  auto eta = std::make_shared<std::optional<LearnerEta>>();
+  const auto origin = std::chrono::steady_clock::now();
+  return [line, eta, groups = unit.groups, noun = unit.noun, origin](std::size_t done, std::size_t total) {
+    const std::size_t per = total / groups;
+    if (!*eta) eta->emplace(groups, per);
+    // Groups train one after another: done = g * per + (g's finished units); a finished
+    // group is reported as itself (per of per), not as the next one at 0.
+    const std::size_t g = done == 0 || per == 0 ? 0 : (done - 1) / per;
+    (*eta)->observe(g, done - g * per, std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count());
+    line->show(done, total, noun, (*eta)->eta());
+  };
 }
 
 // A run that cannot continue: its checkpoint goes, and so does the folder if this run
@@ -171,14 +68,6 @@ void abandon_run(const std::filesystem::path& out_dir, bool out_existed) {
   runner::remove_checkpoint(out_dir);
   std::error_code ec;
   if (!out_existed) std::filesystem::remove(out_dir, ec);  // only when empty
-}
-
-// The files a run reads that a folder replaced whole must not hold.
-std::vector<std::filesystem::path> run_inputs(const std::string& file, const config::ScenarioSpec& spec) {
-  std::vector<std::filesystem::path> inputs{file};
-  if (const auto* f = std::get_if<config::FollowingScenario>(&spec))
-    if (!f->phases.policy_file.empty()) inputs.emplace_back(f->phases.policy_file);
-  return inputs;
 }
 
 }  // namespace
@@ -211,7 +100,7 @@ int run_command(const RunOptions& options) {
       out_dir = options.out_dir.empty() ? runner::default_out_dir(file) : fs::path(options.out_dir);
     const std::string flag = resuming && options.out_dir.empty() ? "--resume" : "--out";
     if (resuming) {
-      resume = runner::read_checkpoint_for(out_dir, mode_name(loaded.spec), runner::scenario_hash(loaded.spec));
+      resume = runner::read_checkpoint_for(out_dir, runner::mode_name(loaded.spec), runner::scenario_hash(loaded.spec));
       runner::remove_stale_temporaries(out_dir);  // of a killed run: what they held is in no checkpoint
       const std::optional<std::string> recorded = runner::recorded_origin(out_dir);
       origin = recorded && !recorded->empty() ? *recorded : runner::run_origin(options.file.empty() ? file : options.file);
@@ -220,7 +109,7 @@ int run_command(const RunOptions& options) {
     }
     // Before any work: a folder that cannot take the outputs would be found only at the end.
     runner::check_output_folder(out_dir, flag);
-    if (!resuming) runner::check_run_folder(out_dir, origin, run_inputs(file, loaded.spec), options.force, flag);
+    if (!resuming) runner::check_run_folder(out_dir, origin, runner::run_inputs(file, loaded.spec), options.force, flag);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -235,16 +124,18 @@ int run_command(const RunOptions& options) {
       runner::remove_checkpoint(out_dir);  // another run's: this one replaces it
       runner::write_checkpoint_origin(out_dir, origin);  // what --resume of this run records
     }
-    const runner::CheckpointFile* from = resume ? &*resume : nullptr;
-    if (const auto* grid = std::get_if<config::GridScenario>(&loaded.spec))
-      run_grid(*grid, options, out_dir, origin, from);
-    else
-      run_following(std::get<config::FollowingScenario>(loaded.spec), options, out_dir, origin, from);
+    runner::RunRequest request;
+    request.threads = resolve_threads(options.threads);
+    request.out_dir = out_dir;
+    request.origin = origin;
+    request.resume = resume ? &*resume : nullptr;
+    request.progress = run_progress(progress_mode(options.progress, options.quiet), runner::run_progress_unit(loaded.spec));
+    std::fputs(runner::run_scenario(loaded.spec, request).c_str(), stdout);
     std::printf("wrote %s\n", out_dir.string().c_str());
   } catch (const StopRequested& stop) {
     std::string saved;
     try {
-      saved = checkpoint_contents(loaded.spec, out_dir);
+      saved = runner::describe_checkpoint(loaded.spec, out_dir);
     } catch (const std::exception& e) {
       saved = std::string("the checkpoint could not be read back: ") + e.what();
     }

@@ -19,8 +19,6 @@
 #include "runner/output/run_folder.h"
 #include "runner/sweep/emit.h"
 #include "runner/sweep/file.h"
-#include "runner/sweep/following_runs.h"
-#include "runner/sweep/gridworld_runs.h"
 #include "runner/sweep/merge_hint.h"
 #include "runner/sweep/plan.h"
 
@@ -96,17 +94,13 @@ std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMo
 int sweep_command(const SweepOptions& o) {
   runner::SweepSpec spec;
   runner::SweepPlan plan;
-  std::vector<config::GridScenario> scenarios;
-  std::vector<config::FollowingScenario> following;  // a car-following base (runner/sweep/following_runs.h)
+  runner::SweepScenarios scenarios;
   runner::Shard shard;
   try {
     if (!o.shard.empty()) shard = runner::parse_shard(o.shard);
     spec = runner::read_sweep_file(o.file);
     plan = runner::expand_sweep(spec);
-    if (plan.mode == runner::kFollowingMode)
-      following = runner::load_following_sweep_scenarios(spec, plan);
-    else
-      scenarios = runner::load_gridworld_sweep_scenarios(spec, plan);
+    scenarios = runner::load_sweep_run_scenarios(spec, plan);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -125,15 +119,13 @@ int sweep_command(const SweepOptions& o) {
     ro.threads = resolve_threads(o.threads);
     ro.shard = shard;
     ro.progress = sweep_progress_line(progress_mode(o.progress, o.quiet));
-    const auto s = plan.mode == runner::kFollowingMode ? runner::run_following_sweep(plan, following, out, ro)
-                                                       : runner::run_sweep(plan, scenarios, out, ro);
+    const auto s = runner::run_sweep_scenarios(plan, scenarios, out, ro);
     std::printf("sweep %s: %zu runs, %zu in shard %zu/%zu, %zu already finished; ran %zu in %.1f s on %d threads",
                 spec.name.c_str(), plan.runs.size(), s.in_shard, shard.index, shard.count, s.skipped, s.ran, s.wall_s,
                 ro.threads);
     if (s.ran > 0 && s.wall_s > 0)
       std::printf(" (%.0f runs/h, %.3g M %s steps/s)", static_cast<double>(s.ran) * 3600.0 / s.wall_s,
-                  static_cast<double>(s.env_steps) / s.wall_s / 1e6,
-                  plan.mode == runner::kFollowingMode ? "physics" : "env");
+                  static_cast<double>(s.env_steps) / s.wall_s / 1e6, s.steps_noun);
     std::printf("\n");
     if (shard.count == 1) {
       write_tables({out}, out);

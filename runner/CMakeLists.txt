@@ -30,13 +30,13 @@ target_link_libraries(satsim_runner_output PUBLIC satsim_runner_checkpoint)
 
 # Gridworld experiments (Section 4): learners on the pool, test trials, checkpoints, outputs, pictures.
 satsim_runner_library(gridworld gridworld/experiment.cpp gridworld/checkpoint.cpp gridworld/learner_board.cpp
-  gridworld/replay.cpp gridworld/outputs.cpp gridworld/pictures.cpp gridworld/figures.cpp gridworld/report.cpp)
+  gridworld/replay.cpp gridworld/outputs.cpp gridworld/run.cpp gridworld/pictures.cpp gridworld/figures.cpp gridworld/report.cpp)
 target_link_libraries(satsim_runner_gridworld PUBLIC satsim_runner_stats satsim_runner_pool satsim_runner_checkpoint
   satsim_runner_output satsim_config satsim_learner satsim_gridworld satsim_render)
 # Car-following experiments (Section 5): training, the test phase, checkpoints, outputs, pictures.
 satsim_runner_library(following following/env.cpp following/metrics.cpp following/recorder.cpp following/training.cpp
   following/experiment.cpp following/checkpoint.cpp following/outputs.cpp following/figures.cpp following/report.cpp
-  following/episode_pictures.cpp)
+  following/episode_pictures.cpp following/run.cpp)
 target_link_libraries(satsim_runner_following PUBLIC satsim_runner_stats satsim_runner_pool satsim_runner_checkpoint
   satsim_runner_output satsim_config satsim_learner satsim_car satsim_render)
 

@@ -19,7 +19,7 @@ std::optional<std::size_t> validate_as_sweep(const std::string& file) {
     throw;
   }
   const SweepPlan plan = expand_sweep(spec);
-  load_sweep_run_scenarios(spec, plan);
+  (void)load_sweep_run_scenarios(spec, plan);
   return plan.runs.size();
 }
 

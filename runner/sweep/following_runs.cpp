@@ -122,6 +122,7 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
   write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
 
   SweepSummary summary;
+  summary.steps_noun = "physics";
   std::vector<std::size_t> pending;
   std::vector<std::string> markers(plan.runs.size());
   for (const auto& run : plan.runs) {

@@ -35,6 +35,7 @@ struct SweepRunOptions {
 struct SweepSummary {
   std::size_t in_shard = 0, ran = 0, skipped = 0;
   std::uint64_t env_steps = 0;  // of the runs run now
+  const char* steps_noun = "env";  // what env_steps counts: "env" (gridworld) or "physics" (car-following) steps
   double wall_s = 0;
 };
 
