@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "config/scenario.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::config {
 namespace {
@@ -17,12 +18,7 @@ GridScenario load_text(const std::string& text, const std::vector<Override>& ov 
 }
 
 std::string error_of(const std::string& text, const std::vector<Override>& ov = {}) {
-  try {
-    load_text(text, ov);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::input_error_of([&] { load_text(text, ov); });
 }
 
 const char* kMinimal = "mode = \"gridworld\"\n[world]\nmap = \"maps/figure1.txt\"\n";

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "config/scenario.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::config {
 namespace {
@@ -15,12 +16,7 @@ namespace {
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
 std::string error_of(const std::string& text, const std::filesystem::path& base = kScenarios / "gridworld") {
-  try {
-    (void)load_scenario_text(text, "s.toml", base);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(loaded)";
+  return test::input_error_of([&] { (void)load_scenario_text(text, "s.toml", base); });
 }
 
 TEST(GridMemoryEstimate, CountsTracesCurvesTablesAndWorldsByHand) {
@@ -95,7 +91,7 @@ map = "../maps/figure1.txt"
 [experiment]
 epochs = 100000000
 test_every = 1000
-)"), "(loaded)");
+)"), test::kNoError);
 }
 
 TEST(ResourceCheck, RefusesLearningEpochsBeyondTheWorkBoundWhateverTheMemory) {
@@ -118,7 +114,7 @@ test_every = 1000000
             "s.toml:7:10: experiment.epochs: the run would take 2e+11 learning epochs (1 algorithm x 2000 learners "
             "(worlds x experiment.learners) x 100000000 epochs), each at least one step; at most 1e+11 "
             "(scenarios/README.md, \"Resource limits\")");
-  EXPECT_EQ(with("1000"), "(loaded)");  // exactly 10^11: the bound is inclusive
+  EXPECT_EQ(with("1000"), test::kNoError);  // exactly 10^11: the bound is inclusive
 }
 
 TEST(ResourceCheck, RefusesAWorldTooLargeToDrawUnlessPicturesAreOff) {
@@ -126,10 +122,10 @@ TEST(ResourceCheck, RefusesAWorldTooLargeToDrawUnlessPicturesAreOff) {
   EXPECT_EQ(error_of(world), "s.toml:3:9: world.random.width: a world of 1009 x 16 cells is too large to draw "
                              "(pictures fit worlds up to 1008 x 1016); set [output] pictures = false or tables = "
                              "\"none\"");
-  EXPECT_EQ(error_of(world + "[output]\npictures = false\n"), "(loaded)");
-  EXPECT_EQ(error_of(world + "[output]\ntables = \"none\"\n"), "(loaded)");
+  EXPECT_EQ(error_of(world + "[output]\npictures = false\n"), test::kNoError);
+  EXPECT_EQ(error_of(world + "[output]\ntables = \"none\"\n"), test::kNoError);
   EXPECT_EQ(error_of("mode = \"gridworld\"\n[world.random]\nwidth = 1008\nheight = 1016\nobstacles = 0\n"),
-            "(loaded)");
+            test::kNoError);
 }
 
 TEST(ResourceCheck, RefusesCarFollowingRunsBeyondTheStepBoundOrTheLogMemory) {
@@ -144,7 +140,7 @@ TEST(ResourceCheck, RefusesCarFollowingRunsBeyondTheStepBoundOrTheLogMemory) {
                                     "[simulation]\ntrain_duration_s = 1e6\n[output]\nlog_rate_hz = 0\n", following);
   EXPECT_EQ(logs.rfind("s.toml:7:15: output.log_rate_hz: the run would need about ", 0), 0u) << logs;
   EXPECT_EQ(error_of("mode = \"car_following\"\n[lead]\nprofile = \"constant\"\n"
-                     "[simulation]\ntrain_duration_s = 1e6\n", following), "(loaded)");
+                     "[simulation]\ntrain_duration_s = 1e6\n", following), test::kNoError);
 }
 
 TEST(ResourceCheck, RefusesLeadProfilesOfTooManyKnots) {
@@ -171,7 +167,7 @@ TEST(ResourceCheck, RefusesRenderedSegmentsOfTooManyOrOddSnapshots) {
   EXPECT_EQ(error_of(base + "every_s = 0.1\n", following),
             "s.toml:6:11: render.every_s: a snapshot every 0.1 s is about 12002 snapshots of the rendered segments; "
             "satsim draws at most 10000 (our choice)");
-  EXPECT_EQ(error_of(base + "every_s = 0.125\n", following), "(loaded)");  // 2 x 4801
+  EXPECT_EQ(error_of(base + "every_s = 0.125\n", following), test::kNoError);  // 2 x 4801
   EXPECT_EQ(error_of(base + "width = 16\nheight = 8192\n", following),
             "s.toml:7:10: render.height: a snapshot of 16 x 8192 px is out of proportion: the height must be within "
             "width / 20 .. 3 x width");

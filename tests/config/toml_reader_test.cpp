@@ -1,18 +1,12 @@
 #include "config/toml_reader.h"
+#include "tests/support/input_error_of.h"
 
 #include <gtest/gtest.h>
 
 namespace satsim::config {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 
 TEST(TomlReader, ReadsTypedValuesWithDefaults) {
   const Document doc = parse_document("a = 1\nb = 2.5\nc = true\nd = \"x\"\n[t]\ne = [1, 2]\n", "f.toml");

@@ -1,4 +1,5 @@
 #include "core/atomic_file.h"
+#include "tests/support/scratch_dir.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,13 +12,7 @@
 namespace satsim {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("satsim_read_file_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("satsim_read_file", name, true); }
 
 std::string error_of(const std::filesystem::path& p, std::uintmax_t max_bytes = kMaxInputBytes) {
   try {

@@ -7,6 +7,7 @@
 
 #include "config/scenario.h"
 #include "core/input_error.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::config {
 namespace {
@@ -20,12 +21,7 @@ Expectations read(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::input_error_of([&] { (void)read(text); });
 }
 
 TEST(Expectations, AbsentTableIsEmpty) {

@@ -9,32 +9,21 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "tests/support/input_error_of.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("satsim_checkpoint_file_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("satsim_checkpoint_file", name, true); }
 
 config::ScenarioSpec grid(const std::vector<config::Override>& ov = {}) {
   return config::load_scenario(kScenarios / "gridworld/figure1.toml", ov).spec;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 
 TEST(ByteCodec, RoundTripsEveryFieldExactly) {
   ByteWriter w;

@@ -15,35 +15,15 @@
 #include "core/stop_request.h"
 #include "runner/checkpoint/file.h"
 #include "runner/following/outputs.h"
+#include "tests/runner/following/short_scenario.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
 
-const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
+config::FollowingScenario load() { return test::short_scenario(); }
 
-// 120 s of training and three subjects of two 30 s segments: a second or two.
-const char* kShort = R"(mode = "car_following"
-name = "short"
-seed = 5
-[simulation]
-train_duration_s = 120
-test_duration_s = 30
-[reward]
-reversal_low_per_s = 2
-[phases.test]
-subjects = 3
-)";
-
-config::FollowingScenario load() {
-  return std::get<config::FollowingScenario>(config::load_scenario_text(kShort, "short.toml", kScenarios).spec);
-}
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("satsim_following_checkpoint_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("satsim_following_checkpoint", name); }
 
 FollowingCheckpoint read_back(const std::filesystem::path& dir, const config::FollowingScenario& s) {
   const CheckpointFile f = read_checkpoint_for(dir, "car_following", scenario_hash(config::ScenarioSpec(s)));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "render/png_io.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
@@ -47,11 +48,7 @@ int temp_folders_left() {
   return n;
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("satsim-episode-test-" + std::to_string(::getpid()) + name);
-  std::filesystem::remove_all(d);
-  return d;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("satsim_episode_test", name); }
 
 TEST(EpisodePictures, AddsSnapshotsThenFilmstripUnderThePrefix) {
   OutputSet out;

@@ -9,31 +9,21 @@
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "runner/following/outputs.h"
+#include "tests/runner/following/short_scenario.h"
 #include "sim/car/step_log.h"
 
 namespace satsim::runner {
 namespace {
 
-const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
-
-// A short train-and-test run: 120 s of training, two subjects of two 30 s segments, every
+// The shared short run (tests/runner/following/short_scenario.h) with two subjects, every
 // physics step logged.
-const char* kShort = R"(mode = "car_following"
-name = "short"
-seed = 5
-[simulation]
-train_duration_s = 120
-test_duration_s = 30
-[reward]
-reversal_low_per_s = 2
-[phases.test]
-subjects = 2
-[output]
-log_rate_hz = 0
-)";
+config::FollowingScenario short_run(std::vector<config::Override> ov = {}) {
+  ov.insert(ov.begin(), {{"phases.test.subjects", "2"}, {"output.log_rate_hz", "0"}});
+  return test::short_scenario(ov);
+}
 
-config::FollowingScenario load(const std::string& text, const std::vector<config::Override>& ov = {}) {
-  return std::get<config::FollowingScenario>(config::load_scenario_text(text, "short.toml", kScenarios, ov).spec);
+config::FollowingScenario load(const std::string& text) {
+  return std::get<config::FollowingScenario>(config::load_scenario_text(text, "other.toml", test::kScenarios).spec);
 }
 
 OutputSet run(const config::FollowingScenario& s, int threads) {
@@ -64,7 +54,7 @@ void expect_same_outputs(const OutputSet& a, const OutputSet& b) {
 class FollowingRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new config::FollowingScenario(load(kShort));
+    scenario_ = new config::FollowingScenario(short_run());
     outputs_ = new OutputSet(run(*scenario_, 1));
   }
   static void TearDownTestSuite() {
@@ -147,7 +137,7 @@ TEST_F(FollowingRun, SavedPolicyFileReproducesTheTest) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path tables = dir / "pedal.tables";
   write_file_atomic(tables, outputs_->files().at("tables/pedal.tables"));
-  const auto s = load(kShort, {{"phases.run", "test"}, {"phases.policy", "\"" + tables.string() + "\""}});
+  const auto s = short_run({{"phases.run", "test"}, {"phases.policy", "\"" + tables.string() + "\""}});
   const OutputSet tested = run(s, 2);
   EXPECT_FALSE(tested.contains("logs/train.csv"));
   // The subjects' seeds do not depend on training, so the same tables give the same test.
@@ -203,7 +193,7 @@ TEST(FollowingRunErrors, PolicyFileMustBeACarFollowingTable) {
   const std::filesystem::path bad = dir / "grid.tables";
   learner::TableFileHeader h;
   write_file_atomic(bad, learner::format_tables(h, learner::Tables(16, 4, learner::TableKind::GainLoss, 1.0)));
-  const auto s = load(kShort, {{"phases.run", "test"}, {"phases.policy", "\"" + bad.string() + "\""}});
+  const auto s = short_run({{"phases.run", "test"}, {"phases.policy", "\"" + bad.string() + "\""}});
   try {
     (void)run_following(s, {});
     ADD_FAILURE() << "no error";
@@ -221,7 +211,7 @@ namespace satsim::runner {
 namespace {
 
 TEST(FollowingPictures, RenderDrawsTheFirstSubjectsSegmentsAndNoOthers) {
-  const auto s = load(kShort, {{"render.enabled", "true"}, {"render.every_s", "10"}, {"render.subjects", "1"}});
+  const auto s = short_run({{"render.enabled", "true"}, {"render.every_s", "10"}, {"render.subjects", "1"}});
   const OutputSet out = run(s, 1);
   // 30 s segments logged at every step (records at 1/120 s .. 30 s) with a snapshot every
   // 10 s: at the first record and at 10, 20 and 30 s (plus events), one filmstrip each.

@@ -6,30 +6,14 @@
 
 #include "config/scenario.h"
 #include "runner/following/outputs.h"
+#include "tests/runner/following/short_scenario.h"
 #include "runner/stats/statistics.h"
 #include "sim/car/step_log.h"
 
 namespace satsim::runner {
 namespace {
 
-const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
-
-// 120 s of training, three subjects of two 30 s segments.
-const char* kShort = R"(mode = "car_following"
-name = "short"
-seed = 5
-[simulation]
-train_duration_s = 120
-test_duration_s = 30
-[reward]
-reversal_low_per_s = 2
-[phases.test]
-subjects = 3
-)";
-
-config::FollowingScenario load(const std::vector<config::Override>& ov = {}) {
-  return std::get<config::FollowingScenario>(config::load_scenario_text(kShort, "short.toml", kScenarios, ov).spec);
-}
+config::FollowingScenario load(const std::vector<config::Override>& ov = {}) { return test::short_scenario(ov); }
 
 class FollowingFigures : public ::testing::Test {
  protected:

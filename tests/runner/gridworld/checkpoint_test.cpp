@@ -16,18 +16,14 @@
 #include "core/stop_request.h"
 #include "runner/checkpoint/file.h"
 #include "runner/gridworld/outputs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("satsim_grid_checkpoint_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("satsim_grid_checkpoint", name); }
 
 config::GridScenario small() {
   const std::vector<config::Override> ov = {{"experiment.learners", "4"},

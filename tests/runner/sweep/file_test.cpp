@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "runner/sweep/file.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::runner {
 namespace {
@@ -13,12 +14,7 @@ const std::string kBase = "base = \"../paper/section4_3.toml\"\n";
 SweepSpec parse(const std::string& text) { return read_sweep_text(text, "s.toml", kDir); }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::input_error_of([&] { parse(text); });
 }
 
 std::vector<std::string> texts(const SweepAxis& a) {

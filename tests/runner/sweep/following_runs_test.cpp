@@ -17,6 +17,7 @@
 #include "runner/gridworld/outputs.h"
 #include "runner/mode_dispatch.h"
 #include "runner/sweep/following_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
@@ -37,20 +38,8 @@ struct Tiny {
   }
 };
 
-struct TempRoot {
-  fs::path path = fs::temp_directory_path() / ("satsim_sweep_following_test_" + std::to_string(::getpid()));
-  ~TempRoot() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-const TempRoot kRoot;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = kRoot.path / name;
-  fs::remove_all(d);
-  return d;
-}
+const test::ScratchRoot kRoot("satsim_sweep_following_test");
+fs::path fresh_dir(const std::string& name) { return kRoot.fresh(name); }
 
 std::string error_of(const std::string& text) {
   try {

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "runner/mode_dispatch.h"
 #include "runner/sweep/gridworld_runs.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
@@ -30,21 +31,8 @@ struct Tiny {
   }
 };
 
-// Every folder of this test binary, removed when it exits.
-struct TempRoot {
-  fs::path path = fs::temp_directory_path() / ("satsim_sweep_test_" + std::to_string(::getpid()));
-  ~TempRoot() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-const TempRoot kRoot;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = kRoot.path / name;
-  fs::remove_all(d);
-  return d;
-}
+const test::ScratchRoot kRoot("satsim_sweep_test");
+fs::path fresh_dir(const std::string& name) { return kRoot.fresh(name); }
 
 TEST(SweepExecution, ThreeShardsMergedEqualTheUnshardedRun) {
   Tiny t;

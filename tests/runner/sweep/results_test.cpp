@@ -12,6 +12,8 @@
 #include "runner/mode_dispatch.h"
 #include "runner/sweep/gridworld_results.h"
 #include "runner/sweep/gridworld_runs.h"
+#include "tests/support/input_error_of.h"
+#include "tests/support/scratch_dir.h"
 
 namespace satsim::runner {
 namespace {
@@ -19,25 +21,21 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kTiny = std::string(SATSIM_SOURCE_DIR) + "/scenarios/sweeps/tiny.toml";
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("satsim_sweep_results_" + std::to_string(::getpid()));
-  TempDir() { fs::remove_all(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+const test::ScratchRoot kRoot("satsim_sweep_results");
+
+// An emptied folder named after the running test.
+fs::path fresh_dir() { return kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
 
 TEST(SweepResults, ARunsFilesGiveBackTheExperimentsResultsExactly) {
-  const TempDir tmp;
+  const fs::path tmp = fresh_dir();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
   const auto scenarios = load_gridworld_sweep_scenarios(spec, plan);
   SweepRunOptions o;
   o.shard = {5, 16};  // run 5 only: rc 0.6, 6 obstacles, satisficing, replicate 1
-  run_sweep(plan, scenarios, tmp.path, o);
+  run_sweep(plan, scenarios, tmp, o);
   const auto expected = run_grid_experiment(scenarios[5], ExperimentOptions{});
-  const auto got = read_run_results(tmp.path / "runs" / plan.runs[5].id);
+  const auto got = read_run_results(tmp / "runs" / plan.runs[5].id);
   ASSERT_EQ(got.size(), 1u);
   ASSERT_EQ(expected.size(), 1u);
   const AlgorithmResult &e = expected[0], &g = got[0];
@@ -73,11 +71,11 @@ TEST(SweepResults, ARunsFilesGiveBackTheExperimentsResultsExactly) {
 }
 
 TEST(SweepResults, SweepsRunAsOneAreShardedOverTheirConcatenatedRuns) {
-  const TempDir tmp;
+  const fs::path tmp = fresh_dir();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
   const auto scenarios = load_gridworld_sweep_scenarios(spec, plan);
-  const std::vector<SweepPart> parts = {{&plan, &scenarios, tmp.path / "a"}, {&plan, &scenarios, tmp.path / "b"}};
+  const std::vector<SweepPart> parts = {{&plan, &scenarios, tmp / "a"}, {&plan, &scenarios, tmp / "b"}};
   SweepRunOptions o;
   o.threads = 2;
   o.shard = {1, 3};
@@ -86,29 +84,22 @@ TEST(SweepResults, SweepsRunAsOneAreShardedOverTheirConcatenatedRuns) {
   EXPECT_EQ(s.in_shard, 11u);
   EXPECT_EQ(s.ran, 11u);
   for (const auto& r : plan.runs) {
-    EXPECT_EQ(fs::exists(tmp.path / "a" / "runs" / r.id / "done"), r.index % 3 == 1) << r.id;
-    EXPECT_EQ(fs::exists(tmp.path / "b" / "runs" / r.id / "done"), r.index % 3 == 0) << r.id;
+    EXPECT_EQ(fs::exists(tmp / "a" / "runs" / r.id / "done"), r.index % 3 == 1) << r.id;
+    EXPECT_EQ(fs::exists(tmp / "b" / "runs" / r.id / "done"), r.index % 3 == 0) << r.id;
   }
   for (std::size_t i : {0u, 2u}) run_sweeps(parts, {2, {i, 3}, {}});
-  EXPECT_EQ(finished_run_dirs(plan, {tmp.path / "a"}).size(), 16u);
-  EXPECT_EQ(merge_sweep({tmp.path / "a"}).report_md, merge_sweep({tmp.path / "b"}).report_md);
+  EXPECT_EQ(finished_run_dirs(plan, {tmp / "a"}).size(), 16u);
+  EXPECT_EQ(merge_sweep({tmp / "a"}).report_md, merge_sweep({tmp / "b"}).report_md);
 }
 
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 
 // Every cell a merge reads is located when it is bad: file, line and column name.
 TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
-  const TempDir tmp;
-  fs::create_directories(tmp.path);
-  const fs::path f = tmp.path / "sweep_worlds.csv";
+  const fs::path tmp = fresh_dir();
+  fs::create_directories(tmp);
+  const fs::path f = tmp / "sweep_worlds.csv";
   const std::string header =
       "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
   auto write = [&](const std::string& rows) { write_file_atomic(f, header + rows); };
@@ -135,18 +126,18 @@ TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
 }
 
 TEST(SweepResultsCsv, MergeRefusesANanInARunsWorldsWithItsLine) {
-  const TempDir tmp;
+  const fs::path tmp = fresh_dir();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
-  run_sweep(plan, load_gridworld_sweep_scenarios(spec, plan), tmp.path, SweepRunOptions{});
-  const fs::path worlds = tmp.path / "runs" / plan.runs[0].id / "sweep_worlds.csv";
+  run_sweep(plan, load_gridworld_sweep_scenarios(spec, plan), tmp, SweepRunOptions{});
+  const fs::path worlds = tmp / "runs" / plan.runs[0].id / "sweep_worlds.csv";
   std::string text = read_file(worlds);
   const std::size_t line3 = text.find('\n', text.find('\n') + 1) + 1;  // the second data row
   std::size_t at = line3;
   for (int comma = 0; comma < 4; ++comma) at = text.find(',', at) + 1;
   text.replace(at, text.find(',', at) - at, "nan");
   write_file_atomic(worlds, text);
-  EXPECT_EQ(error_of([&] { merge_sweep({tmp.path}); }),
+  EXPECT_EQ(error_of([&] { merge_sweep({tmp}); }),
             worlds.string() + ":3: steady_path_length: not a finite number: 'nan'");
 }
 

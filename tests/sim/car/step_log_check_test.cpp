@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::car {
 namespace {
@@ -26,15 +27,10 @@ std::vector<StepRecord> two_rows() {
 }
 
 std::string error_of(const std::vector<StepRecord>& rows) {
-  try {
-    check_step_log(rows, "log.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(ok)";
+  return test::input_error_of([&] { check_step_log(rows, "log.csv"); });
 }
 
-TEST(StepLogCheck, AcceptsAPlausibleLog) { EXPECT_EQ(error_of(two_rows()), "(ok)"); }
+TEST(StepLogCheck, AcceptsAPlausibleLog) { EXPECT_EQ(error_of(two_rows()), test::kNoError); }
 
 TEST(StepLogCheck, RefusesTheFirstImpossibleValueAtItsLineAndColumn) {
   auto rows = two_rows();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/input_error.h"
+#include "tests/support/input_error_of.h"
 
 namespace satsim::car {
 namespace {
@@ -87,12 +88,7 @@ TEST(StepLog, FileRoundTrip) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_step_csv(text, "log.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::input_error_of([&] { parse_step_csv(text, "log.csv"); });
 }
 
 TEST(StepLog, BadLogsReportTheLine) {
