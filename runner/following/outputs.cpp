@@ -6,8 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "satsim/version.h"
-
 #include "config/scenario.h"
 #include "learner/satisficing_sets.h"
 #include "render/car_scene.h"
@@ -15,6 +13,7 @@
 #include "runner/following/episode_pictures.h"
 #include "runner/following/figures.h"
 #include "runner/following/report.h"
+#include "runner/output/made_by.h"
 #include "sim/car/sensors.h"
 #include "sim/car/step_log.h"
 
@@ -75,9 +74,7 @@ std::string following_summary_json(const config::FollowingScenario& s, const Fol
   const double dt = s.world.dt_s;
   Json j;
   j["mode"] = "car_following";
-  j["satsim"]["version"] = kVersion;  // what made the run; summary.json is never hashed (wall_seconds)
-  if (*kGitCommit != '\0') j["satsim"]["commit"] = kGitCommit;
-  else j["satsim"]["commit"] = nullptr;
+  j["satsim"] = made_by();
   j["name"] = s.name;
   j["seed"] = s.seed;
   j["phases"] = s.phases.run == config::PhaseSpec::Run::Train ? "train"

@@ -7,13 +7,12 @@
 
 #include "core/number_text.h"
 
-#include "satsim/version.h"
-
 #include "learner/table_io.h"
 #include "runner/gridworld/converged_to.h"
 #include "runner/gridworld/figures.h"
 #include "runner/gridworld/pictures.h"
 #include "runner/gridworld/report.h"
+#include "runner/output/made_by.h"
 
 namespace satsim::runner {
 
@@ -50,9 +49,7 @@ std::string worlds_csv(const std::vector<AlgorithmResult>& results) {
 std::string gridworld_summary_json(const config::GridScenario& s, const std::vector<AlgorithmResult>& results) {
   nlohmann::ordered_json root;
   root["mode"] = "gridworld";
-  root["satsim"]["version"] = kVersion;  // what made the run; summary.json is never hashed (wall_seconds)
-  if (*kGitCommit != '\0') root["satsim"]["commit"] = kGitCommit;
-  else root["satsim"]["commit"] = nullptr;
+  root["satsim"] = made_by();
   root["scenario"] = s.name;
   root["seed"] = s.seed;
   root["rc"] = s.rc;

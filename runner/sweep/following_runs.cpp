@@ -77,25 +77,14 @@ std::string interval(const SampleSummary& s) {
 }  // namespace
 
 std::vector<config::FollowingScenario> load_following_sweep_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
-  std::vector<config::FollowingScenario> out;
-  out.reserve(plan.runs.size());
-  for (const auto& run : plan.runs) {
-    auto loaded = load_sweep_run(spec, run);
-    auto* s = std::get_if<config::FollowingScenario>(&loaded.spec);
-    if (s == nullptr) throw InputError({spec.file, 0, 0}, "base", "is not a car-following scenario");
-    try {
-      (void)following_population(*s);  // as satsim validate: the population must be drawable
-    } catch (const std::invalid_argument& e) {  // draw_population's range checks, naming the key
-      throw InputError({spec.file, 0, 0}, "", std::string(e.what()) + " (run " + run.id + ")");
-    }
-    out.push_back(std::move(*s));
-  }
-  return out;
-}
-
-std::string following_run_marker(const SweepRun& run, const config::FollowingScenario& scenario) {
-  const std::string effective = config::effective_scenario_toml(config::ScenarioSpec(scenario));
-  return "run = \"" + run.id + "\"\nscenario = \"" + hex64(fnv1a64(effective)) + "\"\n";
+  return load_sweep_runs_as<config::FollowingScenario>(
+      spec, plan, "is not a car-following scenario", [&](const config::FollowingScenario& s, const SweepRun& run) {
+        try {
+          (void)following_population(s);  // as satsim validate: the population must be drawable
+        } catch (const std::invalid_argument& e) {  // draw_population's range checks, naming the key
+          throw InputError({spec.file, 0, 0}, "", std::string(e.what()) + " (run " + run.id + ")");
+        }
+      });
 }
 
 std::string sweep_following_csv(const std::string& summary_json) {
@@ -128,7 +117,7 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
   for (const auto& run : plan.runs) {
     if (!options.shard.contains(run.index)) continue;
     ++summary.in_shard;
-    markers[run.index] = following_run_marker(run, scenarios[run.index]);
+    markers[run.index] = run_marker(run, config::ScenarioSpec(scenarios[run.index]));
     if (run_finished(dir / "runs" / run.id, markers[run.index]))
       ++summary.skipped;
     else

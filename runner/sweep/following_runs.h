@@ -52,8 +52,6 @@ std::vector<config::FollowingScenario> load_following_sweep_scenarios(const Swee
 SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config::FollowingScenario>& scenarios,
                                  const std::filesystem::path& dir, const SweepRunOptions& options);
 
-std::string following_run_marker(const SweepRun& run, const config::FollowingScenario& scenario);
-
 // sweep_following.csv of a run: the header and one row, numbers as shortest round-trip
 // text, an undefined metric (danger_reduction without passive danger) empty. Taken from
 // the run's summary.json text, so the two never disagree.

@@ -42,21 +42,9 @@ std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
 }
 
 std::vector<config::GridScenario> load_gridworld_sweep_scenarios(const SweepSpec& spec, const SweepPlan& plan) {
-  std::vector<config::GridScenario> out;
-  out.reserve(plan.runs.size());
-  for (const auto& run : plan.runs) {
-    auto loaded = load_sweep_run(spec, run);
-    auto* grid = std::get_if<config::GridScenario>(&loaded.spec);
-    if (grid == nullptr)
-      throw InputError({spec.file, 0, 0}, "base", "is not a gridworld scenario (see runner/sweep/following_runs.h)");
-    out.push_back(std::move(*grid));
-  }
-  return out;
-}
-
-std::string run_marker(const SweepRun& run, const config::GridScenario& scenario) {
-  const std::string effective = config::effective_scenario_toml(config::ScenarioSpec(scenario));
-  return "run = \"" + run.id + "\"\nscenario = \"" + hex64(fnv1a64(effective)) + "\"\n";
+  return load_sweep_runs_as<config::GridScenario>(spec, plan,
+                                                  "is not a gridworld scenario (see runner/sweep/following_runs.h)",
+                                                  [](const config::GridScenario&, const SweepRun&) {});
 }
 
 namespace {
@@ -90,7 +78,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
     for (const auto& run : part.plan->runs) {
       if (!options.shard.contains(offset + run.index)) continue;
       ++summary.in_shard;
-      std::string marker = run_marker(run, (*part.scenarios)[run.index]);
+      std::string marker = run_marker(run, config::ScenarioSpec((*part.scenarios)[run.index]));
       if (run_finished(part.dir / "runs" / run.id, marker))
         ++summary.skipped;
       else

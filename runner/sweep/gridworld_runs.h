@@ -44,9 +44,6 @@ struct SweepPart {
 // to a run's position in the concatenation, so any N spreads every part's runs evenly.
 SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptions& options);
 
-// Text of a run's `done` marker (run_finished of runner/sweep/runs.h compares it).
-std::string run_marker(const SweepRun& run, const config::GridScenario& scenario);
-
 std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results);
 std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results);
 

@@ -8,7 +8,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
+#include "config/scenario.h"
+#include "core/input_error.h"
 #include "runner/sweep/plan.h"
 
 namespace satsim::runner {
@@ -39,8 +44,30 @@ struct SweepSummary {
   double wall_s = 0;
 };
 
+// Text of a run's `done` marker: the run's id and the hash of its effective scenario.
+std::string run_marker(const SweepRun& run, const config::ScenarioSpec& scenario);
+
 // Whether `run_dir` holds a finished run whose `done` file is exactly `marker` (each mode
 // writes its marker from the run's id and the hash of its effective scenario).
 bool run_finished(const std::filesystem::path& run_dir, const std::string& marker);
+
+// Every run's scenario of a sweep whose base is a `Scenario` (an alternative of
+// config::ScenarioSpec), loaded by load_sweep_run and each then passed to check(scenario,
+// run), in run order. Throws InputError "base: <not_this_kind>" when the base is the other
+// mode's, and load_sweep_run's and check's errors (the first run's that fails).
+template <class Scenario, class Check>
+std::vector<Scenario> load_sweep_runs_as(const SweepSpec& spec, const SweepPlan& plan, const char* not_this_kind,
+                                         Check&& check) {
+  std::vector<Scenario> out;
+  out.reserve(plan.runs.size());
+  for (const auto& run : plan.runs) {
+    auto loaded = load_sweep_run(spec, run);
+    auto* s = std::get_if<Scenario>(&loaded.spec);
+    if (s == nullptr) throw InputError({spec.file, 0, 0}, "base", not_this_kind);
+    check(*s, run);
+    out.push_back(std::move(*s));
+  }
+  return out;
+}
 
 }  // namespace satsim::runner

@@ -48,23 +48,22 @@ void expect_same_outputs(const OutputSet& a, const OutputSet& b) {
   }
 }
 
+// The suite's scenario and run, made once, on first use.
 class FollowingCheckpointTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new config::FollowingScenario(load());
-    FollowingOptions o;
-    o.threads = 2;
-    reference_ = new OutputSet(following_outputs(*scenario_, run_following(*scenario_, o)));
+  static const config::FollowingScenario& scenario() {
+    static const config::FollowingScenario s = load();
+    return s;
   }
-  static void TearDownTestSuite() {
-    delete reference_;
-    delete scenario_;
+  static const OutputSet& reference() {
+    static const OutputSet kept = [] {
+      FollowingOptions o;
+      o.threads = 2;
+      return following_outputs(scenario(), run_following(scenario(), o));
+    }();
+    return kept;
   }
-  static config::FollowingScenario* scenario_;
-  static OutputSet* reference_;
 };
-config::FollowingScenario* FollowingCheckpointTest::scenario_ = nullptr;
-OutputSet* FollowingCheckpointTest::reference_ = nullptr;
 
 TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTheirLogs) {
   const auto dir = fresh_dir("boundaries");
@@ -72,10 +71,10 @@ TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTh
   o.threads = 2;
   o.checkpoint_out = dir;
   o.checkpoint_every_s = 1e-9;  // at every boundary
-  const FollowingResult r = run_following(*scenario_, o);
-  expect_same_outputs(*reference_, following_outputs(*scenario_, r));  // checkpoints change nothing
+  const FollowingResult r = run_following(scenario(), o);
+  expect_same_outputs(reference(), following_outputs(scenario(), r));  // checkpoints change nothing
 
-  const FollowingCheckpoint c = read_back(dir, *scenario_);
+  const FollowingCheckpoint c = read_back(dir, scenario());
   ASSERT_TRUE(c.training.has_value());
   EXPECT_TRUE(c.training->tables == r.training->tables);
   EXPECT_EQ(c.training->decisions, r.training->decisions);
@@ -93,13 +92,13 @@ TEST_F(FollowingCheckpointTest, BoundaryCheckpointsHoldTrainingAndSubjectsWithTh
     EXPECT_EQ(c.subjects[i]->passive.workload_effort_N, r.subjects[i].passive.workload_effort_N);
     EXPECT_TRUE(c.subjects[i]->passive_log == r.subjects[i].passive_log);
   }
-  EXPECT_EQ(describe_following_checkpoint(c, *scenario_),
+  EXPECT_EQ(describe_following_checkpoint(c, scenario()),
             "training saved, 3 of 3 subjects finished (their logs written)");
 
   // A log changed after the checkpoint is refused, not continued from.
   write_file_atomic(dir / "checkpoint/logs/subject_02_haptic.csv", "time_s\n");
   try {
-    read_back(dir, *scenario_);
+    read_back(dir, scenario());
     ADD_FAILURE() << "a changed log was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -114,17 +113,17 @@ TEST_F(FollowingCheckpointTest, SomeSubjectsFinishedResumesToTheSameBytesOnAnoth
   o.threads = 2;
   o.checkpoint_out = dir;
   o.checkpoint_every_s = 1e-9;
-  run_following(*scenario_, o);
+  run_following(scenario(), o);
   // As if stopped with only subject 2 finished (subjects finish in any order on threads).
-  FollowingCheckpoint saved = read_back(dir, *scenario_);
+  FollowingCheckpoint saved = read_back(dir, scenario());
   saved.subjects[0].reset();
   saved.subjects[2].reset();
-  EXPECT_EQ(describe_following_checkpoint(saved, *scenario_),
+  EXPECT_EQ(describe_following_checkpoint(saved, scenario()),
             "training saved, 1 of 3 subjects finished (their logs written)");
   FollowingOptions again;
   again.threads = 1;
   again.resume = &saved;
-  expect_same_outputs(*reference_, following_outputs(*scenario_, run_following(*scenario_, again)));
+  expect_same_outputs(reference(), following_outputs(scenario(), run_following(scenario(), again)));
 }
 
 TEST_F(FollowingCheckpointTest, AStopDuringTrainingKeepsNothingToContinueButSaysSo) {
@@ -132,15 +131,15 @@ TEST_F(FollowingCheckpointTest, AStopDuringTrainingKeepsNothingToContinueButSays
   request_stop(SIGTERM);  // before the first decision
   FollowingOptions o;
   o.checkpoint_out = dir;
-  EXPECT_THROW(run_following(*scenario_, o), StopRequested);
+  EXPECT_THROW(run_following(scenario(), o), StopRequested);
   clear_stop_request();
-  const FollowingCheckpoint saved = read_back(dir, *scenario_);
+  const FollowingCheckpoint saved = read_back(dir, scenario());
   EXPECT_FALSE(saved.training.has_value());
-  EXPECT_EQ(describe_following_checkpoint(saved, *scenario_),
+  EXPECT_EQ(describe_following_checkpoint(saved, scenario()),
             "training not finished (it runs again), 0 of 3 subjects finished");
   FollowingOptions again;
   again.resume = &saved;
-  expect_same_outputs(*reference_, following_outputs(*scenario_, run_following(*scenario_, again)));
+  expect_same_outputs(reference(), following_outputs(scenario(), run_following(scenario(), again)));
 }
 
 

@@ -51,31 +51,28 @@ void expect_same_outputs(const OutputSet& a, const OutputSet& b) {
   }
 }
 
+// The suite's scenario and run, made once, on first use.
 class FollowingRun : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new config::FollowingScenario(short_run());
-    outputs_ = new OutputSet(run(*scenario_, 1));
+  static const config::FollowingScenario& scenario() {
+    static const config::FollowingScenario s = short_run();
+    return s;
   }
-  static void TearDownTestSuite() {
-    delete outputs_;
-    delete scenario_;
+  static const OutputSet& outputs() {
+    static const OutputSet kept(run(scenario(), 1));
+    return kept;
   }
-  static config::FollowingScenario* scenario_;
-  static OutputSet* outputs_;
 };
-config::FollowingScenario* FollowingRun::scenario_ = nullptr;
-OutputSet* FollowingRun::outputs_ = nullptr;
 
 TEST_F(FollowingRun, WritesEveryOutput) {
   for (const char* f : {"summary.json", "policy.csv", "policy.txt", "tables/pedal.tables", "population.csv",
                         "logs/train.csv", "logs/subject_01_haptic.csv", "logs/subject_01_passive.csv",
                         "logs/subject_02_haptic.csv", "logs/subject_02_passive.csv", "scenario.toml"})
-    EXPECT_TRUE(outputs_->contains(f)) << f;
+    EXPECT_TRUE(outputs().contains(f)) << f;
 }
 
 TEST_F(FollowingRun, SummaryHasTheDocumentedKeysAndSaneValues) {
-  const auto j = nlohmann::json::parse(outputs_->files().at("summary.json"));
+  const auto j = nlohmann::json::parse(outputs().files().at("summary.json"));
   for (const char* k : {"danger_fraction_haptic", "danger_fraction_passive", "danger_reduction", "collisions_haptic",
                         "collisions_passive", "workload_haptic", "workload_passive", "train_sim_seconds",
                         "wall_seconds", "real_time_factor", "seed", "per_subject", "wilcoxon_p",
@@ -102,7 +99,7 @@ TEST_F(FollowingRun, LogsHoldEachDecisionForTheMinimumTime) {
   // Every physics step is logged; a run of one action lasts at least the hold (80 steps of
   // 1/120 s for 0.66 s in training, 30 for 0.25 s in testing), except the segment's last.
   auto check = [](const std::string& name, std::size_t min_steps) {
-    const auto rows = car::parse_step_csv(outputs_->files().at(name), name);
+    const auto rows = car::parse_step_csv(outputs().files().at(name), name);
     std::size_t run = 1, shortest = rows.size();
     for (std::size_t i = 1; i < rows.size(); ++i) {
       if (rows[i].action == rows[i - 1].action) {
@@ -116,34 +113,34 @@ TEST_F(FollowingRun, LogsHoldEachDecisionForTheMinimumTime) {
   };
   check("logs/train.csv", 80);
   check("logs/subject_01_haptic.csv", 30);
-  const auto train = car::parse_step_csv(outputs_->files().at("logs/train.csv"), "train");
+  const auto train = car::parse_step_csv(outputs().files().at("logs/train.csv"), "train");
   EXPECT_EQ(train.size(), 120u * 120u);
 }
 
 TEST_F(FollowingRun, SameBytesOnASecondRunAndOnTwoThreads) {
-  expect_same_outputs(*outputs_, run(*scenario_, 1));
-  expect_same_outputs(*outputs_, run(*scenario_, 2));
+  expect_same_outputs(outputs(), run(scenario(), 1));
+  expect_same_outputs(outputs(), run(scenario(), 2));
 }
 
 TEST_F(FollowingRun, EffectiveScenarioAloneRepeatsTheRun) {
-  const std::string effective = outputs_->files().at("scenario.toml");
+  const std::string effective = outputs().files().at("scenario.toml");
   const auto again = std::get<config::FollowingScenario>(
       config::load_scenario_text(effective, "scenario.toml", "/nonexistent").spec);
-  expect_same_outputs(*outputs_, run(again, 2));
+  expect_same_outputs(outputs(), run(again, 2));
 }
 
 TEST_F(FollowingRun, SavedPolicyFileReproducesTheTest) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "satsim_following_run_test";
   std::filesystem::create_directories(dir);
   const std::filesystem::path tables = dir / "pedal.tables";
-  write_file_atomic(tables, outputs_->files().at("tables/pedal.tables"));
+  write_file_atomic(tables, outputs().files().at("tables/pedal.tables"));
   const auto s = short_run({{"phases.run", "test"}, {"phases.policy", "\"" + tables.string() + "\""}});
   const OutputSet tested = run(s, 2);
   EXPECT_FALSE(tested.contains("logs/train.csv"));
   // The subjects' seeds do not depend on training, so the same tables give the same test.
   for (const char* f : {"tables/pedal.tables", "logs/subject_01_haptic.csv", "logs/subject_02_passive.csv"})
-    EXPECT_TRUE(tested.files().at(f) == outputs_->files().at(f)) << f;
-  const auto a = nlohmann::json::parse(outputs_->files().at("summary.json"));
+    EXPECT_TRUE(tested.files().at(f) == outputs().files().at(f)) << f;
+  const auto a = nlohmann::json::parse(outputs().files().at("summary.json"));
   const auto b = nlohmann::json::parse(tested.files().at("summary.json"));
   EXPECT_EQ(a["per_subject"], b["per_subject"]);
   EXPECT_EQ(b["policy_source"], "file");

@@ -15,25 +15,22 @@ namespace {
 
 config::FollowingScenario load(const std::vector<config::Override>& ov = {}) { return test::short_scenario(ov); }
 
+// The suite's scenario and run, made once, on first use.
 class FollowingFigures : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new config::FollowingScenario(load());
-    result_ = new FollowingResult(run_following(*scenario_, {}));
+  static const config::FollowingScenario& scenario() {
+    static const config::FollowingScenario s = load();
+    return s;
   }
-  static void TearDownTestSuite() {
-    delete result_;
-    delete scenario_;
+  static const FollowingResult& result() {
+    static const FollowingResult kept(run_following(scenario(), {}));
+    return kept;
   }
-  static config::FollowingScenario* scenario_;
-  static FollowingResult* result_;
 };
-config::FollowingScenario* FollowingFigures::scenario_ = nullptr;
-FollowingResult* FollowingFigures::result_ = nullptr;
 
 TEST_F(FollowingFigures, TrainingCurveHasAPointPerWindowOfShares) {
-  const auto log = car::parse_step_csv(result_->training->log_csv, "train.csv");
-  const render::LineChart c = training_curve_chart(*scenario_, log, 3);
+  const auto log = car::parse_step_csv(result().training->log_csv, "train.csv");
+  const render::LineChart c = training_curve_chart(scenario(), log, 3);
   ASSERT_EQ(c.series.size(), 3u);
   for (const auto& s : c.series) {
     ASSERT_EQ(s.x.size(), 4u);  // 120 s in 30 s windows
@@ -49,22 +46,22 @@ TEST_F(FollowingFigures, TrainingCurveHasAPointPerWindowOfShares) {
 }
 
 TEST_F(FollowingFigures, PolicyMapShowsTheTestPolicyAndVisits) {
-  const render::PolicyMap m = policy_map(*scenario_, *result_);
+  const render::PolicyMap m = policy_map(scenario(), result());
   EXPECT_EQ(m.row_edges.size(), 8u);
-  EXPECT_EQ(m.col_edges.front(), scenario_->sensors.inverse_ttc_edges_per_s.front());
-  EXPECT_EQ(m.action, std::vector<int>(result_->policy.actions().begin(), result_->policy.actions().end()));
+  EXPECT_EQ(m.col_edges.front(), scenario().sensors.inverse_ttc_edges_per_s.front());
+  EXPECT_EQ(m.action, std::vector<int>(result().policy.actions().begin(), result().policy.actions().end()));
   ASSERT_EQ(m.visited.size(), 81u);
-  for (std::size_t i = 0; i < 81; ++i) EXPECT_EQ(m.visited[i], result_->training->visits[i] > 0);
+  for (std::size_t i = 0; i < 81; ++i) EXPECT_EQ(m.visited[i], result().training->visits[i] > 0);
   ASSERT_EQ(m.mu_a.size(), 3u);
   EXPECT_EQ(m.action_names[0], "none (0 N)");
 }
 
 TEST_F(FollowingFigures, DangerTimeHasEverySubjectAndTheMeanWithItsInterval) {
-  const render::LineChart c = danger_time_chart(*scenario_, *result_);
+  const render::LineChart c = danger_time_chart(scenario(), result());
   ASSERT_EQ(c.categories.size(), 4u);
   EXPECT_EQ(c.categories.back(), "mean");
   std::vector<double> passive;
-  for (const SubjectResult& sr : result_->subjects) passive.push_back(sr.passive.danger_fraction * sr.passive.duration_s);
+  for (const SubjectResult& sr : result().subjects) passive.push_back(sr.passive.danger_fraction * sr.passive.duration_s);
   const SampleSummary s = summarize(passive);
   const render::ChartSeries& p = c.series[1];
   EXPECT_DOUBLE_EQ(p.y.back(), s.mean);
@@ -73,15 +70,15 @@ TEST_F(FollowingFigures, DangerTimeHasEverySubjectAndTheMeanWithItsInterval) {
 }
 
 TEST_F(FollowingFigures, RunWritesThemWithAReportAndTheKeyTurnsThemOff) {
-  const OutputSet out = following_outputs(*scenario_, *result_);
+  const OutputSet out = following_outputs(scenario(), result());
   for (const char* f : {kTrainingCurveFigure, kPolicyMapFigure, kDangerTimeFigure}) {
     ASSERT_TRUE(out.contains(f)) << f;
     EXPECT_EQ(out.files().at(f).substr(1, 3), "PNG");
     EXPECT_NE(out.files().at("report.md").find(std::string("](") + f + ")"), std::string::npos) << f;
   }
-  config::FollowingScenario off = *scenario_;
+  config::FollowingScenario off = scenario();
   off.output.figures = false;
-  const OutputSet none = following_outputs(off, *result_);
+  const OutputSet none = following_outputs(off, result());
   EXPECT_FALSE(none.contains(kPolicyMapFigure));
   EXPECT_TRUE(none.contains("report.md"));
 }
@@ -89,8 +86,8 @@ TEST_F(FollowingFigures, RunWritesThemWithAReportAndTheKeyTurnsThemOff) {
 TEST_F(FollowingFigures, SameBytesOnTwoThreads) {
   FollowingOptions two;
   two.threads = 2;
-  const FollowingResult r2 = run_following(*scenario_, two);
-  const auto a = following_figures(*scenario_, *result_), b = following_figures(*scenario_, r2);
+  const FollowingResult r2 = run_following(scenario(), two);
+  const auto a = following_figures(scenario(), result()), b = following_figures(scenario(), r2);
   ASSERT_EQ(a.size(), 3u);
   EXPECT_TRUE(a == b);
 }

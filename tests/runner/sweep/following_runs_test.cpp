@@ -182,7 +182,7 @@ TEST(FollowingSweep, FinishedRunsAreNotRunAgain) {
   const SweepSummary again = t.run(dir, 2);
   EXPECT_EQ(again.skipped, 2u);
   EXPECT_EQ(again.ran, 2u);
-  EXPECT_EQ(read_file(dir / "runs" / t.plan.runs[0].id / "done"), following_run_marker(t.plan.runs[0], t.scenarios[0]));
+  EXPECT_EQ(read_file(dir / "runs" / t.plan.runs[0].id / "done"), run_marker(t.plan.runs[0], config::ScenarioSpec(t.scenarios[0])));
   EXPECT_EQ(t.run(dir, 1).ran, 0u);
 }
 

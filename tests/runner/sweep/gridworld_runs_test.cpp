@@ -99,8 +99,8 @@ TEST(SweepExecution, FinishedRunsAreNotRunAgain) {
   const SweepSummary fourth = t.run(dir, 1);
   EXPECT_EQ(fourth.ran, 2u);
   EXPECT_NE(read_file(run0 / "curve.csv"), "left alone\n");
-  EXPECT_EQ(read_file(run0 / "done"), run_marker(t.plan.runs[0], t.scenarios[0]));
-  EXPECT_EQ(run_marker(t.plan.runs[0], t.scenarios[0]).substr(0, 22), "run = \"r0000-1eaae198\"");
+  EXPECT_EQ(read_file(run0 / "done"), run_marker(t.plan.runs[0], config::ScenarioSpec(t.scenarios[0])));
+  EXPECT_EQ(run_marker(t.plan.runs[0], config::ScenarioSpec(t.scenarios[0])).substr(0, 22), "run = \"r0000-1eaae198\"");
 }
 
 TEST(SweepExecution, AnIncompleteOrForeignSweepDoesNotMerge) {
