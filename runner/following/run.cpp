@@ -10,11 +10,7 @@
 namespace satsim::runner {
 
 std::string run_following_scenario(const config::FollowingScenario& s, const RunRequest& request) {
-  FollowingOptions fo;
-  fo.threads = request.threads;
-  fo.progress = request.progress;
-  fo.checkpoint_out = request.out_dir;
-  fo.checkpoint_every_s = s.output.checkpoint_every_s;
+  FollowingOptions fo = run_options<FollowingOptions>(request, s.output.checkpoint_every_s);
   FollowingCheckpoint state;
   if (request.resume != nullptr) {
     state = decode_following_checkpoint(request.resume->payload, checkpoint_state_path(request.out_dir).string(), s,

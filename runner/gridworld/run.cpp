@@ -12,11 +12,7 @@
 namespace satsim::runner {
 
 std::string run_gridworld_scenario(const config::GridScenario& grid, const RunRequest& request) {
-  ExperimentOptions eo;
-  eo.threads = request.threads;
-  eo.progress = request.progress;
-  eo.checkpoint_out = request.out_dir;
-  eo.checkpoint_every_s = grid.checkpoint_every_s;
+  ExperimentOptions eo = run_options<ExperimentOptions>(request, grid.checkpoint_every_s);
   GridCheckpoint state;
   if (request.resume != nullptr) {
     state = decode_grid_checkpoint(request.resume->payload, checkpoint_state_path(request.out_dir).string(),

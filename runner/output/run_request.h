@@ -22,6 +22,18 @@ struct RunRequest {
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
+// `Options` (a mode's ExperimentOptions or FollowingOptions) with the request's threads,
+// progress and checkpoint folder, checkpointing every `checkpoint_every_s` (the scenario's).
+template <class Options>
+Options run_options(const RunRequest& request, double checkpoint_every_s) {
+  Options o;
+  o.threads = request.threads;
+  o.progress = request.progress;
+  o.checkpoint_out = request.out_dir;
+  o.checkpoint_every_s = checkpoint_every_s;
+  return o;
+}
+
 // What a run's progress counts, for the line that shows it: the noun ("learners",
 // "subjects tested") and, for a run whose units come in groups trained one after another
 // (a gridworld run's algorithms), how many groups there are (0: not grouped).

@@ -49,12 +49,8 @@ void expect_same_outputs(const OutputSet& a, const OutputSet& b) {
 }
 
 // The suite's scenario and run, made once, on first use.
-class FollowingCheckpointTest : public ::testing::Test {
+class FollowingCheckpointTest : public test::ScenarioSuite<[] { return load(); }> {
  protected:
-  static const config::FollowingScenario& scenario() {
-    static const config::FollowingScenario s = load();
-    return s;
-  }
   static const OutputSet& reference() {
     static const OutputSet kept = [] {
       FollowingOptions o;

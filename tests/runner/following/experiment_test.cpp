@@ -52,12 +52,8 @@ void expect_same_outputs(const OutputSet& a, const OutputSet& b) {
 }
 
 // The suite's scenario and run, made once, on first use.
-class FollowingRun : public ::testing::Test {
+class FollowingRun : public test::ScenarioSuite<[] { return short_run(); }> {
  protected:
-  static const config::FollowingScenario& scenario() {
-    static const config::FollowingScenario s = short_run();
-    return s;
-  }
   static const OutputSet& outputs() {
     static const OutputSet kept(run(scenario(), 1));
     return kept;

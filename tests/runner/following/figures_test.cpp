@@ -16,12 +16,8 @@ namespace {
 config::FollowingScenario load(const std::vector<config::Override>& ov = {}) { return test::short_scenario(ov); }
 
 // The suite's scenario and run, made once, on first use.
-class FollowingFigures : public ::testing::Test {
+class FollowingFigures : public test::ScenarioSuite<[] { return load(); }> {
  protected:
-  static const config::FollowingScenario& scenario() {
-    static const config::FollowingScenario s = load();
-    return s;
-  }
   static const FollowingResult& result() {
     static const FollowingResult kept(run_following(scenario(), {}));
     return kept;

@@ -8,6 +8,8 @@
 #include <variant>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "config/scenario.h"
 
 namespace satsim::test {
@@ -30,5 +32,15 @@ inline config::FollowingScenario short_scenario(const std::vector<config::Overri
   return std::get<config::FollowingScenario>(
       config::load_scenario_text(kShortScenario, "short.toml", kScenarios, overrides).spec);
 }
+
+// The base of a test suite whose tests share one scenario, made by Make() once, on first use.
+template <auto Make>
+class ScenarioSuite : public ::testing::Test {
+ protected:
+  static const config::FollowingScenario& scenario() {
+    static const config::FollowingScenario s = Make();
+    return s;
+  }
+};
 
 }  // namespace satsim::test
