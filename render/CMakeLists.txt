@@ -15,5 +15,5 @@ add_library(satsim_render STATIC
   episode.cpp
   gridworld_picture.cpp)
 target_link_libraries(satsim_render
-  PUBLIC satsim_core
+  PUBLIC satsim_core Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PNG::PNG PkgConfig::FREETYPE satsim_warnings)

@@ -55,8 +55,8 @@ void draw_car(Renderer& r, const CarGeometry& g, Rgba8 body, bool braking) {
   const Vec3 cabin_c{(cabin_rear + cabin_front) / 2, 0.0f, (kBodyTopM + kCabinTopM) / 2};
   const Vec3 cabin_h{(cabin_front - cabin_rear) / 2, half_w - 0.1f, (kCabinTopM - kBodyTopM) / 2};
   r.box({cabin_c, cabin_h, body});
-  r.box({{cabin_c.x, 0.0f, cabin_c.z + 0.03f}, {cabin_h.x - 0.12f, cabin_h.y + 0.01f, cabin_h.z - 0.12f}, kGlass});
-  r.box({{cabin_c.x, 0.0f, cabin_c.z + 0.03f}, {cabin_h.x + 0.01f, cabin_h.y - 0.12f, cabin_h.z - 0.12f}, kGlass});
+  r.box({{cabin_c.x(), 0.0f, cabin_c.z() + 0.03f}, {cabin_h.x() - 0.12f, cabin_h.y() + 0.01f, cabin_h.z() - 0.12f}, kGlass});
+  r.box({{cabin_c.x(), 0.0f, cabin_c.z() + 0.03f}, {cabin_h.x() + 0.01f, cabin_h.y() - 0.12f, cabin_h.z() - 0.12f}, kGlass});
   for (float wx : {g.front_m - 0.85f, rear + 0.85f}) {
     for (float side : {-1.0f, 1.0f}) {
       r.box({{wx, side * (half_w - 0.12f), kWheelRadiusM}, {kWheelRadiusM, 0.13f, kWheelRadiusM}, kTyre});
@@ -153,8 +153,8 @@ Mat4 scene_camera(const car::StepRecord& rec, const SceneOptions& opt) {
   const Vec3 ego = ego_center_m(rec, opt);
   const Vec3 lead = lead_center_m(rec, opt);
   // Side and top views frame both cars; beyond 150 m apart they are framed around the ego car.
-  const float span = std::clamp(lead.x - ego.x + f(opt.lead_length_m + opt.ego_length_m) / 2 + 6.0f, 12.0f, 150.0f);
-  const float mid_x = std::min(ego.x + (lead.x - ego.x) / 2, ego.x + 70.0f);
+  const float span = std::clamp(lead.x() - ego.x() + f(opt.lead_length_m + opt.ego_length_m) / 2 + 6.0f, 12.0f, 150.0f);
+  const float mid_x = std::min(ego.x() + (lead.x() - ego.x()) / 2, ego.x() + 70.0f);
   const float fovy = 40.0f * kPi / 180.0f;
   const float half_w_tan = std::tan(fovy / 2) * aspect;
   switch (opt.camera) {
@@ -171,7 +171,7 @@ Mat4 scene_camera(const car::StepRecord& rec, const SceneOptions& opt) {
     default: {
       const float fov_chase = 40.0f * kPi / 180.0f;
       return perspective(fov_chase, aspect, 0.5f, 2000.0f) *
-             look_at({ego.x - 12.0f, 0.0f, 3.8f}, {ego.x + 22.0f, 0.0f, 0.6f}, {0, 0, 1});
+             look_at({ego.x() - 12.0f, 0.0f, 3.8f}, {ego.x() + 22.0f, 0.0f, 0.6f}, {0, 0, 1});
     }
   }
 }

@@ -149,8 +149,8 @@ struct Renderer::Impl {
   std::map<std::pair<int, int>, AtlasEntry> atlases;
 
   Rgba8 clear;
-  Mat4 view_proj;
-  Vec3 toward_light;
+  Mat4 view_proj = Mat4::Identity();
+  Vec3 toward_light = Vec3::Zero();
   float ambient = 0.35f;
   std::vector<MeshVertex> mesh;
   std::vector<OverlayVertex> overlay;
@@ -166,7 +166,7 @@ struct Renderer::Impl {
 
   void reset_frame(Rgba8 c) {
     clear = c;
-    view_proj = Mat4{};
+    view_proj = Mat4::Identity();
     toward_light = normalize(Vec3{-0.4f, -0.5f, 0.8f});
     ambient = 0.35f;
     mesh.clear();
@@ -229,8 +229,8 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
     glDisable(GL_BLEND);
     glUseProgram(mesh_program);
-    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.m.data());
-    glUniform3f(u_toward_light, toward_light.x, toward_light.y, toward_light.z);
+    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.data());
+    glUniform3f(u_toward_light, toward_light.x(), toward_light.y(), toward_light.z());
     glUniform1f(u_ambient, ambient);
     glBindVertexArray(mesh_vao);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo);
@@ -425,17 +425,17 @@ void Renderer::set_light(Vec3 toward_light, float ambient) {
 }
 
 void Renderer::quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, Rgba8 color, bool emissive) {
-  const Vec3 n = normalize(cross(b - a, c - a));
+  const Vec3 n = normalize((b - a).cross(c - a));
   const float rgba[4] = {unorm(color.r), unorm(color.g), unorm(color.b), emissive ? 1.0f : 0.0f};
   for (const Vec3& p : {a, b, c, a, c, d}) {
-    impl_->mesh.push_back({{p.x, p.y, p.z}, {n.x, n.y, n.z}, {rgba[0], rgba[1], rgba[2], rgba[3]}});
+    impl_->mesh.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {rgba[0], rgba[1], rgba[2], rgba[3]}});
   }
 }
 
 void Renderer::box(const Box& bx) {
   const Vec3 c = bx.center_m;
   const Vec3 h = bx.half_extent_m;
-  auto p = [&](float sx, float sy, float sz) { return Vec3{c.x + sx * h.x, c.y + sy * h.y, c.z + sz * h.z}; };
+  auto p = [&](float sx, float sy, float sz) { return Vec3{c.x() + sx * h.x(), c.y() + sy * h.y(), c.z() + sz * h.z()}; };
   quad(p(1, -1, -1), p(1, 1, -1), p(1, 1, 1), p(1, -1, 1), bx.color, bx.emissive);      // +X
   quad(p(-1, 1, -1), p(-1, -1, -1), p(-1, -1, 1), p(-1, 1, 1), bx.color, bx.emissive);  // -X
   quad(p(1, 1, -1), p(-1, 1, -1), p(-1, 1, 1), p(1, 1, 1), bx.color, bx.emissive);      // +Y

@@ -19,8 +19,8 @@
 namespace satsim::render {
 
 struct Box {
-  Vec3 center_m;
-  Vec3 half_extent_m;
+  Vec3 center_m = Vec3::Zero();
+  Vec3 half_extent_m = Vec3::Zero();
   Rgba8 color;
   bool emissive = false;  // lights do not shade: drawn at full colour
 };

@@ -2,6 +2,7 @@
 satsim_add_test(render_test
   SOURCES
     test_scenes.cpp
+    camera_test.cpp
     golden.cpp
     png_io_test.cpp
     font_atlas_test.cpp
