@@ -1,7 +1,9 @@
 # Regression runs: `satsim check` on the scenarios here (bands and golden hashes in
 # each file's [expectations]), negative controls that must fail, and the unit tests
-# of the expectations reader and the checker.
-satsim_add_test(check_test SOURCES expectations_test.cpp check_test.cpp LIBS satsim_runner)
+# of the expectations reader and the checker (tests/config/expectations_test.cpp,
+# tests/runner/check/check_test.cpp, where their sources are mirrored).
+satsim_add_test(check_test SOURCES ${PROJECT_SOURCE_DIR}/tests/config/expectations_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/runner/check/check_test.cpp LIBS satsim_runner)
 
 file(GLOB regression_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.toml)
 add_test(NAME regression_check

@@ -34,6 +34,8 @@ add_test(NAME satsim_bench_paper_cli
 target_sources(runner_test PRIVATE gridworld/numerical_guard_test.cpp pool/first_failure_test.cpp)
 # The one worker pool (runner/pool/worker_pool.h): every job once, the lowest-numbered job's error on 1, 2 and 4 threads.
 target_sources(runner_test PRIVATE pool/worker_pool_test.cpp)
+# Direct tests of small pieces: the Wilson interval, output sets and folders, the mode dispatch's answers.
+target_sources(runner_test PRIVATE stats/wilson_interval_test.cpp output/output_set_test.cpp mode_dispatch_test.cpp)
 # What a gridworld algorithm converged to (runner/gridworld/converged_to.h): goal or no goal, in summary.json.
 target_sources(runner_test PRIVATE gridworld/converged_to_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
