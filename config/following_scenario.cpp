@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "config/following_fields.h"
 #include "config/resource_estimate.h"
 #include "core/atomic_file.h"
 #include "core/number_text.h"
@@ -72,11 +73,9 @@ void read_road(Section& root, FollowingScenario& s) {
   auto sec = root.section("road");
   if (!sec) return;
   car::WorldParams& w = s.world;
-  w.initial_gap_m = sec->number("initial_gap_m", w.initial_gap_m, open_closed(0.0, 500.0));
-  w.initial_speed_mps = sec->number("initial_speed_mps", w.initial_speed_mps, closed(0.0, 60.0));
+  read_number_fields(*sec, w, kRoadFields);
   const std::string c = sec->choice("on_collision", car::to_string(w.on_collision), {"end_episode", "reset_gap"});
   w.on_collision = *car::parse_collision_response(c);
-  w.reset_gap_m = sec->number("reset_gap_m", w.reset_gap_m, open_closed(0.0, 500.0));
   model_check(*sec, [&] { car::validate(w, "road."); });
   sec->finish();
 }
@@ -84,12 +83,7 @@ void read_road(Section& root, FollowingScenario& s) {
 void read_vehicle(Section& vehicles, const char* name, car::VehicleParams& v) {
   auto sec = vehicles.section(name);
   if (!sec) return;
-  v.mass_kg = sec->number("mass_kg", v.mass_kg, closed(100.0, 50000.0));
-  v.drag_coefficient = sec->number("drag_coefficient", v.drag_coefficient, closed(0.0, 2.0));
-  v.frontal_area_m2 = sec->number("frontal_area_m2", v.frontal_area_m2, closed(0.1, 20.0));
-  v.rolling_resistance = sec->number("rolling_resistance", v.rolling_resistance, closed(0.0, 0.1));
-  v.length_m = sec->number("length_m", v.length_m, closed(1.0, 20.0));
-  v.tyre_friction = sec->number("tyre_friction", v.tyre_friction, closed(0.1, 2.0));
+  read_number_fields(*sec, v, kVehicleFields);
   model_check(*sec, [&] { car::validate(v, sec->path() + "."); });
   sec->finish();
 }
@@ -325,11 +319,7 @@ void read_pedal(Section& root, FollowingScenario& s) {
   auto sec = root.section("pedal");
   if (!sec) return;
   car::PedalParams& p = s.pedal;
-  p.travel_m = sec->number("travel_m", p.travel_m, open_closed(0.0, 0.5));
-  p.moving_mass_kg = sec->number("moving_mass_kg", p.moving_mass_kg, open_closed(0.0, 20.0));
-  p.spring_preload_N = sec->number("spring_preload_N", p.spring_preload_N, closed(0.0, 500.0));
-  p.spring_stiffness_Npm = sec->number("spring_stiffness_Npm", p.spring_stiffness_Npm, closed(0.0, 100000.0));
-  p.damping_Nspm = sec->number("damping_Nspm", p.damping_Nspm, closed(0.0, 10000.0));
+  read_number_fields(*sec, p, kPedalFields);
   p.haptic_forces_N = fixed_list<3>(*sec, "haptic_forces_N", p.haptic_forces_N, closed(0.0, 500.0), false);
   if (p.haptic_forces_N[0] != 0.0) sec->fail("haptic_forces_N", "the first level is \"no force\" and must be 0");
   p.substeps = static_cast<int>(sec->integer("substeps", p.substeps, 1, 64));
@@ -466,13 +456,22 @@ const char* lead_kind_name(LeadSpec::Kind k) {
   }
 }
 
+toml::table road_toml(const car::WorldParams& w) {
+  toml::table t{{"on_collision", car::to_string(w.on_collision)}};
+  write_number_fields(t, w, kRoadFields);
+  return t;
+}
+
+toml::table pedal_toml(const car::PedalParams& p) {
+  toml::table t{{"haptic_forces_N", list(p.haptic_forces_N)}, {"substeps", p.substeps}};
+  write_number_fields(t, p, kPedalFields);
+  return t;
+}
+
 toml::table vehicle_toml(const car::VehicleParams& v) {
-  return toml::table{{"mass_kg", v.mass_kg},
-                     {"drag_coefficient", v.drag_coefficient},
-                     {"frontal_area_m2", v.frontal_area_m2},
-                     {"rolling_resistance", v.rolling_resistance},
-                     {"length_m", v.length_m},
-                     {"tyre_friction", v.tyre_friction}};
+  toml::table t;
+  write_number_fields(t, v, kVehicleFields);
+  return t;
 }
 
 toml::table lead_toml(const LeadSpec& l) {
@@ -639,20 +638,11 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
       {"simulation", toml::table{{"dt_s", w.dt_s},
                                  {"train_duration_s", s.phases.train_duration_s},
                                  {"test_duration_s", s.phases.test_duration_s}}},
-      {"road", toml::table{{"initial_gap_m", w.initial_gap_m},
-                           {"initial_speed_mps", w.initial_speed_mps},
-                           {"on_collision", car::to_string(w.on_collision)},
-                           {"reset_gap_m", w.reset_gap_m}}},
+      {"road", road_toml(w)},
       {"vehicles", toml::table{{"lead", vehicle_toml(s.lead_vehicle)}, {"ego", vehicle_toml(s.ego_vehicle)}}},
       {"lead", lead_toml(s.lead)},
       {"drivers", drivers_toml(s)},
-      {"pedal", toml::table{{"travel_m", s.pedal.travel_m},
-                            {"moving_mass_kg", s.pedal.moving_mass_kg},
-                            {"spring_preload_N", s.pedal.spring_preload_N},
-                            {"spring_stiffness_Npm", s.pedal.spring_stiffness_Npm},
-                            {"damping_Nspm", s.pedal.damping_Nspm},
-                            {"haptic_forces_N", list(s.pedal.haptic_forces_N)},
-                            {"substeps", s.pedal.substeps}}},
+      {"pedal", pedal_toml(s.pedal)},
       {"learner", toml::table{{"algorithm", "satisficing"},
                               {"alpha", l.params.alpha.constant_alpha},
                               {"gamma", l.params.gamma},

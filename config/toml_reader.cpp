@@ -20,14 +20,6 @@ std::string format_number(double v) {
   return ss.str();
 }
 
-std::string describe(const Range& r) {
-  const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
-  if (has_min && has_max)
-    return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " + format_number(r.max) +
-           (r.max_open ? ")" : "]");
-  if (has_min) return std::string(r.min_open ? "> " : ">= ") + format_number(r.min);
-  return std::string(r.max_open ? "< " : "<= ") + format_number(r.max);
-}
 
 // Parses the text of an override as a TOML value; bare words are taken as strings
 // so that --set learner.algorithm=softmax works without shell-quoted quotes.
@@ -250,6 +242,15 @@ std::string too_deep_message(const TooDeep& d) {
 
 }  // namespace
 
+std::string range_text(const Range& r) {
+  const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
+  if (has_min && has_max)
+    return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " + format_number(r.max) +
+           (r.max_open ? ")" : "]");
+  if (has_min) return std::string(r.min_open ? "> " : ">= ") + format_number(r.min);
+  return std::string(r.max_open ? "< " : "<= ") + format_number(r.max);
+}
+
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::table: return "a table";
@@ -417,7 +418,7 @@ double Section::checked(std::string_view key, double value, Range range) const {
   if (!std::isfinite(value)) fail(key, "must be a finite number, got " + format_number(value));
   const bool low = range.min_open ? !(value > range.min) : !(value >= range.min);
   const bool high = range.max_open ? !(value < range.max) : !(value <= range.max);
-  if (low || high) fail(key, "must be " + describe(range) + ", got " + format_number(value));
+  if (low || high) fail(key, "must be " + range_text(range) + ", got " + format_number(value));
   return value;
 }
 
