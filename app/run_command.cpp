@@ -16,8 +16,6 @@
 #include "runner/checkpoint/file.h"
 #include "runner/mode_dispatch.h"
 #include "runner/output/run_folder.h"
-#include "runner/sweep/file.h"
-#include "runner/sweep/plan.h"
 
 namespace satsim::app {
 
