@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/progress_line.h"
 #include "config/scenario.h"
+#include "core/file_lookup.h"
 #include "core/input_error.h"
 #include "core/numerical_error.h"
 #include "core/stop_request.h"
@@ -81,14 +82,16 @@ int run_command(const RunOptions& options) {
   try {
     if (resuming) {
       out_dir = options.resume_dir;
-      if (!options.out_dir.empty() && fs::weakly_canonical(options.out_dir) != fs::weakly_canonical(out_dir))
+      if (!options.out_dir.empty() && runner::resolved_path(options.out_dir) != runner::resolved_path(out_dir))
         throw InputError({"<command line>", 0, 0}, "--out",
                          "a resumed run writes into the folder it continues: leave --out out or give " +
                              options.resume_dir);
       if (file.empty()) {
         file = runner::checkpoint_scenario_path(out_dir).string();
-        if (!fs::is_regular_file(file))
-          throw InputError({file, 0, 0}, "--resume", "no checkpoint here (was a run interrupted into this folder?)");
+        if (const std::string problem =
+                regular_file_problem(file, "no checkpoint here (was a run interrupted into this folder?)");
+            !problem.empty())
+          throw InputError({file, 0, 0}, "--resume", problem);
       }
     } else if (file.empty()) {
       throw InputError({"<command line>", 0, 0}, "file", "a scenario file (or --resume DIR) is required");

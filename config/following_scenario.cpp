@@ -8,6 +8,7 @@
 #include "config/following_fields.h"
 #include "config/resource_estimate.h"
 #include "core/atomic_file.h"
+#include "core/file_lookup.h"
 #include "core/number_text.h"
 
 namespace satsim::config {
@@ -364,8 +365,8 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
     const std::string text = sec->text("policy", "");
     if (!text.empty()) {
       p.policy_file = resolve(base_dir, text).string();
-      if (!std::filesystem::is_regular_file(p.policy_file))
-        sec->fail("policy", "no such table file: " + as_given(base_dir, text).string());
+      if (const std::string problem = regular_file_problem(p.policy_file, "no such table file"); !problem.empty())
+        sec->fail("policy", problem + ": " + as_given(base_dir, text).string());
     }
   }
   if (p.run == PhaseSpec::Run::Test && p.policy_file.empty())

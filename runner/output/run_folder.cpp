@@ -19,14 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path resolved(const fs::path& p) {
-  std::error_code ec;
-  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
-  return ec ? fs::absolute(p).lexically_normal() : r;
-}
-
 bool is_within(const fs::path& inner, const fs::path& outer) {
-  const fs::path a = resolved(inner), b = resolved(outer);
+  const fs::path a = resolved_path(inner), b = resolved_path(outer);
   auto [ia, ib] = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
   return ib == b.end() || (std::next(ib) == b.end() && ib->empty());  // b's trailing "/" is an empty part
 }
@@ -67,6 +61,12 @@ void remove_dead_stagings(const fs::path& dir) {
 
 }  // namespace
 
+fs::path resolved_path(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+  return ec ? fs::absolute(p).lexically_normal() : r;
+}
+
 fs::path default_out_dir(const fs::path& scenario_file) {
   const fs::path file = fs::absolute(scenario_file).lexically_normal();
   fs::path below;  // the part of `file` below its nearest "scenarios" folder
@@ -81,7 +81,7 @@ fs::path default_out_dir(const fs::path& scenario_file) {
   return fs::path("out") / below.replace_extension();
 }
 
-std::string run_origin(const fs::path& scenario_file) { return resolved(scenario_file).string(); }
+std::string run_origin(const fs::path& scenario_file) { return resolved_path(scenario_file).string(); }
 
 std::optional<std::string> recorded_origin(const fs::path& dir) {
   std::error_code ec;
@@ -94,11 +94,11 @@ std::optional<std::string> recorded_origin(const fs::path& dir) {
 void check_run_folder(const fs::path& dir, const std::string& origin, const std::vector<fs::path>& inputs, bool force,
                       const std::string& flag) {
   auto fail = [&](const std::string& why) { throw InputError({"<command line>", 0, 0}, flag, why); };
-  const fs::path where = resolved(dir);
+  const fs::path where = resolved_path(dir);
   const char* home = std::getenv("HOME");
   const fs::path below_root = where.relative_path();
   const auto depth = std::distance(below_root.begin(), below_root.end());
-  if (depth <= 1 || (home != nullptr && *home != '\0' && where == resolved(home)))
+  if (depth <= 1 || (home != nullptr && *home != '\0' && where == resolved_path(home)))
     fail("refusing " + dir.string() + ": a run replaces its output folder whole, and this one is a system or home "
          "folder; give a folder of its own");
   for (const auto& input : inputs)

@@ -24,6 +24,10 @@ inline constexpr const char* kOriginFile = ".satsim-run";
 // (scenarios/gridworld/figure1.toml -> out/gridworld/figure1), else out/<file stem>.
 std::filesystem::path default_out_dir(const std::filesystem::path& scenario_file);
 
+// `p` absolute, with its links resolved as far as they exist; lexically normal when the
+// file system cannot look it up (a name too long), so that comparing two never throws.
+std::filesystem::path resolved_path(const std::filesystem::path& p);
+
 // What `.satsim-run` records: the absolute, normalised path of the scenario file.
 std::string run_origin(const std::filesystem::path& scenario_file);
 

@@ -9,6 +9,7 @@
 
 #include "config/toml_reader.h"
 #include "core/atomic_file.h"
+#include "core/file_lookup.h"
 #include "core/number_text.h"
 
 namespace satsim::runner {
@@ -159,7 +160,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file_name, c
   const auto base_text = base->value_exact<std::string>();
   if (!base_text || base_text->empty()) rd.fail(*base, "base", "must be a non-empty string (a scenario file)");
   spec.base = (base_dir / *base_text).lexically_normal();
-  if (!std::filesystem::exists(spec.base)) rd.fail(*base, "base", "no such file: " + spec.base.string());
+  if (const std::string problem = regular_file_problem(spec.base, "no such file"); !problem.empty())
+    rd.fail(*base, "base", problem + ": " + spec.base.string());
 
   spec.name = std::filesystem::path(file_name).stem().string();
   if (const toml::node* n = root.get("name")) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <type_traits>
 #include <cstdint>
+#include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/csv.h"
@@ -29,11 +30,13 @@ std::vector<std::filesystem::path> finished_run_dirs(const SweepPlan& plan,
   std::string first_missing;
   for (const auto& run : plan.runs) {
     std::filesystem::path found;
-    for (const auto& d : dirs)
-      if (std::filesystem::is_regular_file(d / "runs" / run.id / "done")) {
+    for (const auto& d : dirs) {
+      std::error_code unreadable;  // a name the file system cannot hold is a run not found
+      if (std::filesystem::is_regular_file(d / "runs" / run.id / "done", unreadable)) {
         found = d / "runs" / run.id;
         break;
       }
+    }
     if (found.empty() && missing++ == 0) first_missing = run.id;
     run_dirs.push_back(found);
   }

@@ -95,6 +95,9 @@ TEST(FollowingScenario, ErrorsNameFileLineColumnAndKey) {
             "f.toml:3:14: learner.max_hold_s: must be 0 (no cap) or at least train_hold_s and test_hold_s");
   EXPECT_EQ(error_of(kMode + "[phases]\nrun = \"test\"\n"),
             "f.toml:3:7: phases.run: \"test\" needs a policy (phases.policy or --policy FILE)");
+  const std::string long_name(300, 'x');  // longer than a file name may be: an input error, not a crash
+  EXPECT_EQ(error_of(kMode + "[phases]\npolicy = \"" + long_name + "\"\n"),
+            "f.toml:3:10: phases.policy: File name too long: " + (kScenarios / "following" / long_name).string());
   EXPECT_EQ(error_of(kMode + "[phases.test]\nsubjects = 0\n"),
             "f.toml:3:12: phases.test.subjects: must be in [1, 1000], got 0");
   EXPECT_EQ(error_of(kMode + "[reward]\neffort_low_N = -1\n"),

@@ -264,6 +264,11 @@ TEST(ResumeCliInput, NoCheckpointNoFileAndAnotherOutFolderAreBadInput) {
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_EQ(read_all(log), (work() / "empty/checkpoint/scenario.toml").string() +
                                ": --resume: no checkpoint here (was a run interrupted into this folder?)\n");
+  // A folder name longer than a file name may be (255 bytes here): bad input, exit 2, not exit 1.
+  const fs::path too_long = work() / std::string(300, 'x');
+  status = run({"run", "--resume", too_long.string()}, log);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(read_all(log), (too_long / "checkpoint/scenario.toml").string() + ": --resume: File name too long\n");
   status = run({"run", "--quiet"}, log);
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_EQ(read_all(log), "<command line>: file: a scenario file (or --resume DIR) is required\n");

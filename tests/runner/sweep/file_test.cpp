@@ -91,6 +91,11 @@ TEST(SweepFile, ErrorsAreOneLineAndLocated) {
   EXPECT_EQ(error_of(kBase + "[set]\nn = 1\n[axes]\nn = [1]\n"), "s.toml:5:5: n: is both in [set] and in [axes]");
   EXPECT_EQ(error_of("base = \"nope.toml\"\nseeds = 2\n"), "s.toml:1:8: base: no such file: " + kDir + "/nope.toml");
   EXPECT_EQ(error_of("seeds = 2\n"), "s.toml:1:1: base: is required (the base scenario file)");
+  // A name longer than a file name may be (255 bytes here) is an input error, not a crash.
+  const std::string long_name(300, 'x');
+  EXPECT_EQ(error_of("base = \"" + long_name + "\"\nseeds = 2\n"),
+            "s.toml:1:8: base: File name too long: " + kDir + "/" + long_name);
+  EXPECT_EQ(error_of("base = \".\"\nseeds = 2\n"), "s.toml:1:8: base: no such file: " + kDir + "/");
   // Type names are the scenario reader's (config::type_name), dates included.
   EXPECT_EQ(error_of(kBase + "[axes]\nn = [1979-05-27]\n"),
             "s.toml:3:6: n: a value must be a string, number, boolean, array or inline table, got a date");
