@@ -65,8 +65,7 @@ void read_simulation(Section& root, FollowingScenario& s) {
     s.world.dt_s = 1.0 / static_cast<double>(sec->integer("physics_hz", 120, 20, 10000));
   else
     s.world.dt_s = sec->number("dt_s", s.world.dt_s, open_closed(0.0, 0.05));
-  s.phases.train_duration_s = sec->number("train_duration_s", s.phases.train_duration_s, above(0.0));
-  s.phases.test_duration_s = sec->number("test_duration_s", s.phases.test_duration_s, above(0.0));
+  read_fields(*sec, s.phases, kSimulationFields);
   sec->finish();
 }
 
@@ -74,7 +73,7 @@ void read_road(Section& root, FollowingScenario& s) {
   auto sec = root.section("road");
   if (!sec) return;
   car::WorldParams& w = s.world;
-  read_number_fields(*sec, w, kRoadFields);
+  read_fields(*sec, w, kRoadFields);
   const std::string c = sec->choice("on_collision", car::to_string(w.on_collision), {"end_episode", "reset_gap"});
   w.on_collision = *car::parse_collision_response(c);
   model_check(*sec, [&] { car::validate(w, "road."); });
@@ -84,7 +83,7 @@ void read_road(Section& root, FollowingScenario& s) {
 void read_vehicle(Section& vehicles, const char* name, car::VehicleParams& v) {
   auto sec = vehicles.section(name);
   if (!sec) return;
-  read_number_fields(*sec, v, kVehicleFields);
+  read_fields(*sec, v, kVehicleFields);
   model_check(*sec, [&] { car::validate(v, sec->path() + "."); });
   sec->finish();
 }
@@ -137,19 +136,11 @@ void read_lead(Section& root, FollowingScenario& s, const std::filesystem::path&
            : kind == "stop_and_go" ? LeadSpec::Kind::StopAndGo
            : kind == "schedule"   ? LeadSpec::Kind::Schedule
                                   : LeadSpec::Kind::RandomBraking;
-  l.constant_speed_mps = sec->number("speed_mps", l.constant_speed_mps, closed(0.0, 60.0));
+  read_fields(*sec, static_cast<car::LeadProfileSpec&>(l), kLeadFields);
   if (l.kind == LeadSpec::Kind::Schedule) l.schedule = knots_from(*sec, base_dir);
   if (auto r = sec->section("random_braking")) {
     car::RandomBrakingParams& p = l.random_braking;
-    p.cruise_speed_mps = r->number("cruise_speed_mps", p.cruise_speed_mps, closed(0.0, 60.0));
-    p.interval_min_s = r->number("interval_min_s", p.interval_min_s, above(0.0));
-    p.interval_max_s = r->number("interval_max_s", p.interval_max_s, above(0.0));
-    p.decel_min_mps2 = r->number("decel_min_mps2", p.decel_min_mps2, above(0.0));
-    p.decel_max_mps2 = r->number("decel_max_mps2", p.decel_max_mps2, open_closed(0.0, 12.0));
-    p.duration_min_s = r->number("duration_min_s", p.duration_min_s, above(0.0));
-    p.duration_max_s = r->number("duration_max_s", p.duration_max_s, above(0.0));
-    p.recovery_accel_mps2 = r->number("recovery_accel_mps2", p.recovery_accel_mps2, open_closed(0.0, 10.0));
-    p.horizon_s = r->number("horizon_s", p.horizon_s, above(0.0));
+    read_fields(*r, p, kRandomBrakingFields);
     if (p.interval_min_s > p.interval_max_s) r->fail("interval_max_s", "must be >= interval_min_s");
     if (p.decel_min_mps2 > p.decel_max_mps2) r->fail("decel_max_mps2", "must be >= decel_min_mps2");
     if (p.duration_min_s > p.duration_max_s) r->fail("duration_max_s", "must be >= duration_min_s");
@@ -158,32 +149,21 @@ void read_lead(Section& root, FollowingScenario& s, const std::filesystem::path&
   }
   if (auto r = sec->section("sinusoid")) {
     car::SinusoidParams& p = l.sinusoid;
-    p.mean_speed_mps = r->number("mean_speed_mps", p.mean_speed_mps, closed(0.0, 60.0));
-    p.amplitude_mps = r->number("amplitude_mps", p.amplitude_mps, closed(0.0, 60.0));
-    p.period_s = r->number("period_s", p.period_s, above(0.0));
-    p.phase_rad = r->number("phase_rad", p.phase_rad);
+    read_fields(*r, p, kSinusoidFields);
     if (p.amplitude_mps > p.mean_speed_mps) r->fail("amplitude_mps", "must not exceed mean_speed_mps");
     model_check(*r, [&] { car::validate(p); });
     r->finish();
   }
   if (auto r = sec->section("stop_and_go")) {
     car::StopAndGoParams& p = l.stop_and_go;
-    p.high_speed_mps = r->number("high_speed_mps", p.high_speed_mps, closed(0.0, 60.0));
-    p.low_speed_mps = r->number("low_speed_mps", p.low_speed_mps, closed(0.0, 60.0));
-    p.cruise_s = r->number("cruise_s", p.cruise_s, at_least(0.0));
-    p.stop_s = r->number("stop_s", p.stop_s, at_least(0.0));
-    p.decel_mps2 = r->number("decel_mps2", p.decel_mps2, open_closed(0.0, 12.0));
-    p.accel_mps2 = r->number("accel_mps2", p.accel_mps2, open_closed(0.0, 10.0));
-    p.horizon_s = r->number("horizon_s", p.horizon_s, above(0.0));
+    read_fields(*r, p, kStopAndGoFields);
     if (p.low_speed_mps > p.high_speed_mps) r->fail("low_speed_mps", "must not exceed high_speed_mps");
     model_check(*r, [&] { car::validate(p); });
     r->finish();
   }
   if (auto r = sec->section("controller")) {
     car::LeadControllerParams& p = l.controller;
-    p.kp_per_s = r->number("kp_per_s", p.kp_per_s, above(0.0));
-    p.ki_per_s2 = r->number("ki_per_s2", p.ki_per_s2, at_least(0.0));
-    p.integral_limit_mps = r->number("integral_limit_mps", p.integral_limit_mps, at_least(0.0));
+    read_fields(*r, p, kLeadControllerFields);
     model_check(*r, [&] { car::validate(p); });
     r->finish();
   }
@@ -202,30 +182,32 @@ void read_population(Section& sec, car::PopulationParams& p) {
       range_pair(sec, "closing_speed_noise_sd_mps", p.closing_speed_noise_sd_mps, closed(0.0, 5.0));
   p.foot_transfer_s = range_pair(sec, "foot_transfer_s", p.foot_transfer_s, closed(0.0, 2.0));
   p.eyes_off_median_s = range_pair(sec, "eyes_off_median_s", p.eyes_off_median_s, closed(0.1, 10.0));
-  p.give_way_share = sec.number("give_way_share", p.give_way_share, unit_interval());
-  p.resist_share = sec.number("resist_share", p.resist_share, unit_interval());
+  read_fields(sec, p, kPopulationShareFields);
   if (p.give_way_share + p.resist_share > 1.0) sec.fail("resist_share", "give_way_share + resist_share must be <= 1");
   sec.finish();
 }
 
 void read_lognormal(Section& sec, const std::string& prefix, car::LognormalSeconds& d, bool with_median) {
-  if (with_median) d.median_s = sec.number(prefix + "_median_s", d.median_s, above(0.0));
-  d.log_sd = sec.number(prefix + "_log_sd", d.log_sd, closed(0.0, 3.0));
-  d.min_s = sec.number(prefix + "_min_s", d.min_s, above(0.0));
-  d.max_s = sec.number(prefix + "_max_s", d.max_s, above(0.0));
+  for (std::size_t i = with_median ? 0 : 1; i < kLognormalFields.size(); ++i) {
+    const auto& f = kLognormalFields[i];
+    double& v = d.*std::get<double car::LognormalSeconds::*>(f.member);
+    v = sec.number(prefix + std::string(f.key), v, f.range);
+  }
   if (d.min_s > d.max_s) sec.fail(prefix + "_max_s", "must be >= " + prefix + "_min_s");
+}
+
+void write_lognormal(toml::table& t, const std::string& prefix, const car::LognormalSeconds& d, bool with_median) {
+  for (std::size_t i = with_median ? 0 : 1; i < kLognormalFields.size(); ++i) {
+    const auto& f = kLognormalFields[i];
+    t.insert(prefix + std::string(f.key), d.*std::get<double car::LognormalSeconds::*>(f.member));
+  }
 }
 
 // The scripted trainer's numeric settings, each range checked at its key; the driver's own
 // check (sim/car/driver_scripted.h) then covers the script and reports at the table.
 void read_scripted_settings(Section& sec, car::ScriptedDriverParams& p) {
-  p.speed_time_constant_s = sec.number("speed_time_constant_s", p.speed_time_constant_s, open_closed(0.0, 60.0));
-  p.max_accel_mps2 = sec.number("max_accel_mps2", p.max_accel_mps2, open_closed(0.0, 10.0));
-  p.foot_transfer_s = sec.number("foot_transfer_s", p.foot_transfer_s, closed(0.0, 5.0));
-  p.brake_margin_mps2 = sec.number("brake_margin_mps2", p.brake_margin_mps2, closed(0.0, 10.0));
-  p.tracking_foot.stiffness_Npm =
-      sec.number("tracking_stiffness_Npm", p.tracking_foot.stiffness_Npm, open_closed(0.0, 1e5));
-  p.tracking_foot.damping_Nspm = sec.number("tracking_damping_Nspm", p.tracking_foot.damping_Nspm, closed(0.0, 1e4));
+  read_fields(sec, p, kScriptedDriverFields);
+  read_fields(sec, p.tracking_foot, kTrackingFootFields);
   model_check(sec, [&] { car::check_scripted_driver_params(p); });
 }
 
@@ -283,13 +265,8 @@ void read_drivers(Section& root, FollowingScenario& s, const std::filesystem::pa
   s.trainer.kind = trainer == "scripted" ? TrainerSpec::Kind::Scripted : TrainerSpec::Kind::Synthetic;
   if (auto syn = sec->section("synthetic")) {
     car::SyntheticDriverParams& d = s.driver_base;
-    d.idm.delta = syn->number("idm_delta", d.idm.delta, closed(1.0, 10.0));
-    d.anticipate = syn->boolean("anticipate", d.anticipate);
-    d.noise_correlation_s = syn->number("noise_correlation_s", d.noise_correlation_s, above(0.0));
-    d.noise_smoothing_s = syn->number("noise_smoothing_s", d.noise_smoothing_s, at_least(0.0));
-    d.brake_margin_mps2 = syn->number("brake_margin_mps2", d.brake_margin_mps2, at_least(0.0));
-    d.compensation_time_s = syn->number("compensation_time_s", d.compensation_time_s, closed(0.0, 600.0));
-    d.max_compensation_N = syn->number("max_compensation_N", d.max_compensation_N, closed(0.0, 1000.0));
+    read_fields(*syn, d.idm, kIdmFields);
+    read_fields(*syn, d, kSyntheticDriverFields);
     model_check(*syn, [&] { car::check_synthetic_driver_params(d); });
     syn->finish();
   }
@@ -297,13 +274,7 @@ void read_drivers(Section& root, FollowingScenario& s, const std::filesystem::pa
   if (auto dis = sec->section("distraction")) {
     read_lognormal(*dis, "eyes_off", s.distraction.eyes_off, false);
     read_lognormal(*dis, "eyes_on", s.distraction.eyes_on, true);
-    car::HapticAlertParams& a = s.distraction.alert;
-    a.enabled = dis->boolean("haptic_alert", a.enabled);
-    a.onset_N = dis->number("alert_onset_N", a.onset_N, closed(0.001, 1000.0));
-    a.response_s = dis->number("alert_response_s", a.response_s, closed(0.0, 10.0));
-    a.habituation_cues = dis->number("alert_habituation_cues", a.habituation_cues, closed(0.0, 1e6));
-    a.habituation_recovery_s =
-        dis->number("alert_habituation_recovery_s", a.habituation_recovery_s, open_closed(0.0, 1e6));
+    read_fields(*dis, s.distraction.alert, kHapticAlertFields);
     dis->finish();
   }
   auto scripted = sec->section("scripted");
@@ -320,10 +291,9 @@ void read_pedal(Section& root, FollowingScenario& s) {
   auto sec = root.section("pedal");
   if (!sec) return;
   car::PedalParams& p = s.pedal;
-  read_number_fields(*sec, p, kPedalFields);
+  read_fields(*sec, p, kPedalFields);
   p.haptic_forces_N = fixed_list<3>(*sec, "haptic_forces_N", p.haptic_forces_N, closed(0.0, 500.0), false);
   if (p.haptic_forces_N[0] != 0.0) sec->fail("haptic_forces_N", "the first level is \"no force\" and must be 0");
-  p.substeps = static_cast<int>(sec->integer("substeps", p.substeps, 1, 64));
   model_check(*sec, [&] { car::check_pedal_params(p); });
   sec->finish();
 }
@@ -335,16 +305,9 @@ void read_learner(Section& root, FollowingScenario& s) {
   learner::LearnerParams& p = l.params;
   (void)sec->choice("algorithm", "satisficing", {"satisficing"});
   p.alpha.constant_alpha = sec->number("alpha", p.alpha.constant_alpha, open_closed(0.0, 1.0));
-  p.gamma = sec->number("gamma", p.gamma, closed(0.0, 1.0));
-  p.tremble_H = sec->number("tremble_H", p.tremble_H, at_least(0.0));
-  p.tremble_decay = sec->number("tremble_decay", p.tremble_decay, open_closed(0.0, 1.0));
-  p.caution_q = sec->number("caution_q", p.caution_q, above(0.0));
-  p.initial_value = sec->number("initial_value", p.initial_value, above(0.0));
+  read_fields(*sec, p, kFollowingLearnerParamFields);
   if (const auto problem = learner::check_params(p)) sec->fail(problem->key, problem->message);
-  l.train_hold_s = sec->number("train_hold_s", l.train_hold_s, closed(0.0, 60.0));
-  l.test_hold_s = sec->number("test_hold_s", l.test_hold_s, closed(0.0, 60.0));
-  l.max_hold_s = sec->number("max_hold_s", l.max_hold_s, closed(0.0, 3600.0));
-  l.min_tries_per_action = static_cast<int>(sec->integer("min_tries_per_action", l.min_tries_per_action, 0, 100));
+  read_fields(*sec, l, kDecisionFields);
   l.seed = sec->seed("seed", l.seed);
   if (l.max_hold_s > 0.0 && l.max_hold_s < std::max(l.train_hold_s, l.test_hold_s))
     sec->fail("max_hold_s", "must be 0 (no cap) or at least train_hold_s and test_hold_s");
@@ -374,21 +337,14 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
   if (p.run == PhaseSpec::Run::Train && !p.policy_file.empty())
     sec->fail("policy", "a policy file is tested, not trained: use run = \"test\" or \"all\"");
   if (auto t = sec->section("train")) {
-    s.trainer.distracted = t->boolean("distracted", s.trainer.distracted);
-    s.trainer.time_headway_s = t->number("time_headway_s", s.trainer.time_headway_s, closed(0.0, 5.0));
+    read_fields(*t, s.trainer, kTrainPhaseFields);
     if (s.trainer.time_headway_s > 0.0 && s.trainer.kind != TrainerSpec::Kind::Synthetic)
       t->fail("time_headway_s", "only a synthetic trainer has a time headway (drivers.trainer = \"synthetic\")");
     t->finish();
   }
   if (auto t = sec->section("test")) {
-    p.subjects = static_cast<int>(t->integer("subjects", p.subjects, 1, 1000));
-    p.subjects_distracted = t->boolean("distracted", p.subjects_distracted);
-    p.common_seeds = t->boolean("common_seeds", p.common_seeds);
-    s.danger_headway_s = t->number("danger_headway_s", s.danger_headway_s, above(0.0));
-    p.effort_margin_N = t->number("effort_margin_N", p.effort_margin_N, closed(0.0, 100.0));
-    p.effort_margin_share = t->number("effort_margin_share", p.effort_margin_share, closed(0.0, 10.0));
-    p.reversal_margin_per_s = t->number("reversal_margin_per_s", p.reversal_margin_per_s, closed(0.0, 100.0));
-    p.reversal_margin_share = t->number("reversal_margin_share", p.reversal_margin_share, closed(0.0, 10.0));
+    read_fields(*t, p, kTestPhaseFields);
+    read_fields(*t, s, kDangerFields);
     t->finish();
   }
   sec->finish();
@@ -398,26 +354,16 @@ void read_reward(Section& root, FollowingScenario& s) {
   auto sec = root.section("reward");
   if (!sec) return;
   car::ComfortParams& c = s.comfort;
-  c.window_s = sec->number("window_s", c.window_s, open_closed(0.0, 60.0));
-  c.effort_low_N = sec->number("effort_low_N", c.effort_low_N, above(0.0));
-  c.reversal_low_per_s = sec->number("reversal_low_per_s", c.reversal_low_per_s, above(0.0));
-  c.impedance_low_N = sec->number("impedance_low_N", c.impedance_low_N, above(0.0));
-  c.reversal_deadband_per_s = sec->number("reversal_deadband_per_s", c.reversal_deadband_per_s, at_least(0.0));
-  c.intent_deadband = sec->number("intent_deadband", c.intent_deadband, at_least(0.0));
+  read_fields(*sec, c, kComfortFields);
   model_check(*sec, [&] { car::check_comfort_params(c); });
-  s.learner.reward = sec->number("reward", s.learner.reward, above(0.0));
-  s.learner.collision_penalty = sec->number("collision_penalty", s.learner.collision_penalty, above(0.0));
-  s.learner.danger_penalty = sec->number("danger_penalty", s.learner.danger_penalty, closed(0.0, 1e6));
+  read_fields(*sec, s.learner, kReinforcerFields);
   sec->finish();
 }
 
 void read_output(Section& root, FollowingScenario& s) {
   auto sec = root.section("output");
   if (!sec) return;
-  s.output.log_rate_hz = sec->number("log_rate_hz", s.output.log_rate_hz, closed(0.0, 10000.0));
-  s.output.segment_logs = sec->boolean("segment_logs", s.output.segment_logs);
-  s.output.figures = sec->boolean("figures", s.output.figures);
-  s.output.checkpoint_every_s = sec->number("checkpoint_every_s", s.output.checkpoint_every_s, closed(0.0, 1e9));
+  read_fields(*sec, s.output, kFollowingOutputFields);
   sec->finish();
 }
 
@@ -425,12 +371,8 @@ void read_render(Section& root, FollowingScenario& s) {
   auto sec = root.section("render");
   if (!sec) return;
   RenderSpec& r = s.render;
-  r.enabled = sec->boolean("enabled", r.enabled);
-  r.every_s = sec->number("every_s", r.every_s, above(0.0));
-  r.width = static_cast<int>(sec->integer("width", r.width, 16, 8192));
-  r.height = static_cast<int>(sec->integer("height", r.height, 16, 8192));
+  read_fields(*sec, r, kRenderFields);
   r.camera = sec->choice("camera", r.camera, {"chase", "side", "top"});
-  r.subjects = static_cast<int>(sec->integer("subjects", r.subjects, 0, 1000));
   sec->finish();
 }
 
@@ -459,51 +401,23 @@ const char* lead_kind_name(LeadSpec::Kind k) {
 
 toml::table road_toml(const car::WorldParams& w) {
   toml::table t{{"on_collision", car::to_string(w.on_collision)}};
-  write_number_fields(t, w, kRoadFields);
+  write_fields(t, w, kRoadFields);
   return t;
 }
 
 toml::table pedal_toml(const car::PedalParams& p) {
-  toml::table t{{"haptic_forces_N", list(p.haptic_forces_N)}, {"substeps", p.substeps}};
-  write_number_fields(t, p, kPedalFields);
-  return t;
-}
-
-toml::table vehicle_toml(const car::VehicleParams& v) {
-  toml::table t;
-  write_number_fields(t, v, kVehicleFields);
+  toml::table t{{"haptic_forces_N", list(p.haptic_forces_N)}};
+  write_fields(t, p, kPedalFields);
   return t;
 }
 
 toml::table lead_toml(const LeadSpec& l) {
-  const auto& rb = l.random_braking;
-  const auto& sn = l.sinusoid;
-  const auto& sg = l.stop_and_go;
   toml::table t{{"profile", lead_kind_name(l.kind)},
-                {"speed_mps", l.constant_speed_mps},
-                {"random_braking", toml::table{{"cruise_speed_mps", rb.cruise_speed_mps},
-                                               {"interval_min_s", rb.interval_min_s},
-                                               {"interval_max_s", rb.interval_max_s},
-                                               {"decel_min_mps2", rb.decel_min_mps2},
-                                               {"decel_max_mps2", rb.decel_max_mps2},
-                                               {"duration_min_s", rb.duration_min_s},
-                                               {"duration_max_s", rb.duration_max_s},
-                                               {"recovery_accel_mps2", rb.recovery_accel_mps2},
-                                               {"horizon_s", rb.horizon_s}}},
-                {"sinusoid", toml::table{{"mean_speed_mps", sn.mean_speed_mps},
-                                         {"amplitude_mps", sn.amplitude_mps},
-                                         {"period_s", sn.period_s},
-                                         {"phase_rad", sn.phase_rad}}},
-                {"stop_and_go", toml::table{{"high_speed_mps", sg.high_speed_mps},
-                                            {"low_speed_mps", sg.low_speed_mps},
-                                            {"cruise_s", sg.cruise_s},
-                                            {"stop_s", sg.stop_s},
-                                            {"decel_mps2", sg.decel_mps2},
-                                            {"accel_mps2", sg.accel_mps2},
-                                            {"horizon_s", sg.horizon_s}}},
-                {"controller", toml::table{{"kp_per_s", l.controller.kp_per_s},
-                                           {"ki_per_s2", l.controller.ki_per_s2},
-                                           {"integral_limit_mps", l.controller.integral_limit_mps}}}};
+                {"random_braking", fields_toml(l.random_braking, kRandomBrakingFields)},
+                {"sinusoid", fields_toml(l.sinusoid, kSinusoidFields)},
+                {"stop_and_go", fields_toml(l.stop_and_go, kStopAndGoFields)},
+                {"controller", fields_toml(l.controller, kLeadControllerFields)}};
+  write_fields(t, static_cast<const car::LeadProfileSpec&>(l), kLeadFields);
   if (l.kind == LeadSpec::Kind::Schedule) {
     std::vector<double> times, speeds;
     for (const auto& k : l.schedule) {
@@ -519,16 +433,9 @@ toml::table lead_toml(const LeadSpec& l) {
 toml::table drivers_toml(const FollowingScenario& s) {
   const car::PopulationParams& p = s.population;
   const car::DistractionParams& d = s.distraction;
-  toml::table t{
-      {"trainer", s.trainer.kind == TrainerSpec::Kind::Scripted ? "scripted" : "synthetic"},
-      {"synthetic", toml::table{{"idm_delta", s.driver_base.idm.delta},
-                                {"anticipate", s.driver_base.anticipate},
-                                {"noise_correlation_s", s.driver_base.noise_correlation_s},
-                                {"noise_smoothing_s", s.driver_base.noise_smoothing_s},
-                                {"brake_margin_mps2", s.driver_base.brake_margin_mps2},
-                                {"compensation_time_s", s.driver_base.compensation_time_s},
-                                {"max_compensation_N", s.driver_base.max_compensation_N}}},
-      {"population", toml::table{{"max_accel_mps2", pair(p.max_accel_mps2)},
+  toml::table synthetic = fields_toml(s.driver_base, kSyntheticDriverFields);
+  write_fields(synthetic, s.driver_base.idm, kIdmFields);
+  toml::table population{{"max_accel_mps2", pair(p.max_accel_mps2)},
                                  {"comfort_decel_mps2", pair(p.comfort_decel_mps2)},
                                  {"min_gap_m", pair(p.min_gap_m)},
                                  {"time_headway_s", pair(p.time_headway_s)},
@@ -537,29 +444,19 @@ toml::table drivers_toml(const FollowingScenario& s) {
                                  {"gap_noise_rel_sd", pair(p.gap_noise_rel_sd)},
                                  {"closing_speed_noise_sd_mps", pair(p.closing_speed_noise_sd_mps)},
                                  {"foot_transfer_s", pair(p.foot_transfer_s)},
-                                 {"eyes_off_median_s", pair(p.eyes_off_median_s)},
-                                 {"give_way_share", p.give_way_share},
-                                 {"resist_share", p.resist_share}}},
-      {"distraction", toml::table{{"eyes_off_log_sd", d.eyes_off.log_sd},
-                                  {"eyes_off_min_s", d.eyes_off.min_s},
-                                  {"eyes_off_max_s", d.eyes_off.max_s},
-                                  {"eyes_on_median_s", d.eyes_on.median_s},
-                                  {"eyes_on_log_sd", d.eyes_on.log_sd},
-                                  {"eyes_on_min_s", d.eyes_on.min_s},
-                                  {"eyes_on_max_s", d.eyes_on.max_s},
-                                  {"haptic_alert", d.alert.enabled},
-                                  {"alert_onset_N", d.alert.onset_N},
-                                  {"alert_response_s", d.alert.response_s},
-                                  {"alert_habituation_cues", d.alert.habituation_cues},
-                                  {"alert_habituation_recovery_s", d.alert.habituation_recovery_s}}}};
+                                 {"eyes_off_median_s", pair(p.eyes_off_median_s)}};
+  write_fields(population, p, kPopulationShareFields);
+  toml::table distraction = fields_toml(d.alert, kHapticAlertFields);
+  write_lognormal(distraction, "eyes_off", d.eyes_off, false);
+  write_lognormal(distraction, "eyes_on", d.eyes_on, true);
+  toml::table t{{"trainer", s.trainer.kind == TrainerSpec::Kind::Scripted ? "scripted" : "synthetic"},
+                {"synthetic", std::move(synthetic)},
+                {"population", std::move(population)},
+                {"distraction", std::move(distraction)}};
   if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
     const car::ScriptedDriverParams& sp = s.trainer.scripted;
-    toml::table sc{{"speed_time_constant_s", sp.speed_time_constant_s},
-                   {"max_accel_mps2", sp.max_accel_mps2},
-                   {"foot_transfer_s", sp.foot_transfer_s},
-                   {"brake_margin_mps2", sp.brake_margin_mps2},
-                   {"tracking_stiffness_Npm", sp.tracking_foot.stiffness_Npm},
-                   {"tracking_damping_Nspm", sp.tracking_foot.damping_Nspm}};
+    toml::table sc = fields_toml(sp, kScriptedDriverFields);
+    write_fields(sc, sp.tracking_foot, kTrackingFootFields);
     std::vector<double> time, pedal, brake, speed;
     if (sp.kind == car::ScriptedDriverParams::Kind::SpeedSchedule) {
       for (const auto& pt : sp.speed_schedule) {
@@ -617,67 +514,41 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
 toml::table following_scenario_to_toml(const FollowingScenario& s) {
   const car::WorldParams& w = s.world;
   const FollowingLearnerSpec& l = s.learner;
-  const car::ComfortParams& c = s.comfort;
   const char* run = s.phases.run == PhaseSpec::Run::Train ? "train" : s.phases.run == PhaseSpec::Run::Test ? "test"
                                                                                                             : "all";
-  toml::table phases{{"run", run},
-                     {"train", toml::table{{"distracted", s.trainer.distracted},
-                                           {"time_headway_s", s.trainer.time_headway_s}}},
-                     {"test", toml::table{{"subjects", s.phases.subjects},
-                                          {"distracted", s.phases.subjects_distracted},
-                                          {"common_seeds", s.phases.common_seeds},
-                                          {"danger_headway_s", s.danger_headway_s},
-                                          {"effort_margin_N", s.phases.effort_margin_N},
-                                          {"effort_margin_share", s.phases.effort_margin_share},
-                                          {"reversal_margin_per_s", s.phases.reversal_margin_per_s},
-                                          {"reversal_margin_share", s.phases.reversal_margin_share}}}};
+  toml::table test_phase = fields_toml(s.phases, kTestPhaseFields);
+  write_fields(test_phase, s, kDangerFields);
+  toml::table phases{{"run", run}, {"train", fields_toml(s.trainer, kTrainPhaseFields)}, {"test", test_phase}};
   if (!s.phases.policy_file.empty()) phases.insert("policy", s.phases.policy_file);
+  toml::table simulation = fields_toml(s.phases, kSimulationFields);
+  simulation.insert("dt_s", w.dt_s);
+  toml::table learner{{"algorithm", "satisficing"},
+                      {"alpha", l.params.alpha.constant_alpha},
+                      {"seed", static_cast<std::int64_t>(l.seed)},
+                      {"headway_edges_s", list(s.sensors.headway_edges_s)},
+                      {"inverse_ttc_edges_per_s", list(s.sensors.inverse_ttc_edges_per_s)}};
+  write_fields(learner, l.params, kFollowingLearnerParamFields);
+  write_fields(learner, l, kDecisionFields);
+  toml::table reward = fields_toml(s.comfort, kComfortFields);
+  write_fields(reward, l, kReinforcerFields);
+  toml::table render = fields_toml(s.render, kRenderFields);
+  render.insert("camera", s.render.camera);
   toml::table out{
       {"mode", "car_following"},
       {"name", s.name},
       {"seed", static_cast<std::int64_t>(s.seed)},
-      {"simulation", toml::table{{"dt_s", w.dt_s},
-                                 {"train_duration_s", s.phases.train_duration_s},
-                                 {"test_duration_s", s.phases.test_duration_s}}},
+      {"simulation", simulation},
       {"road", road_toml(w)},
-      {"vehicles", toml::table{{"lead", vehicle_toml(s.lead_vehicle)}, {"ego", vehicle_toml(s.ego_vehicle)}}},
+      {"vehicles", toml::table{{"lead", fields_toml(s.lead_vehicle, kVehicleFields)},
+                               {"ego", fields_toml(s.ego_vehicle, kVehicleFields)}}},
       {"lead", lead_toml(s.lead)},
       {"drivers", drivers_toml(s)},
       {"pedal", pedal_toml(s.pedal)},
-      {"learner", toml::table{{"algorithm", "satisficing"},
-                              {"alpha", l.params.alpha.constant_alpha},
-                              {"gamma", l.params.gamma},
-                              {"tremble_H", l.params.tremble_H},
-                              {"tremble_decay", l.params.tremble_decay},
-                              {"caution_q", l.params.caution_q},
-                              {"initial_value", l.params.initial_value},
-                              {"train_hold_s", l.train_hold_s},
-                              {"test_hold_s", l.test_hold_s},
-                              {"max_hold_s", l.max_hold_s},
-                              {"min_tries_per_action", l.min_tries_per_action},
-                              {"seed", static_cast<std::int64_t>(l.seed)},
-                              {"headway_edges_s", list(s.sensors.headway_edges_s)},
-                              {"inverse_ttc_edges_per_s", list(s.sensors.inverse_ttc_edges_per_s)}}},
+      {"learner", learner},
       {"phases", phases},
-      {"reward", toml::table{{"window_s", c.window_s},
-                             {"effort_low_N", c.effort_low_N},
-                             {"reversal_low_per_s", c.reversal_low_per_s},
-                             {"impedance_low_N", c.impedance_low_N},
-                             {"reversal_deadband_per_s", c.reversal_deadband_per_s},
-                             {"intent_deadband", c.intent_deadband},
-                             {"reward", l.reward},
-                             {"collision_penalty", l.collision_penalty},
-                             {"danger_penalty", l.danger_penalty}}},
-      {"output", toml::table{{"log_rate_hz", s.output.log_rate_hz},
-                             {"segment_logs", s.output.segment_logs},
-                             {"figures", s.output.figures},
-                             {"checkpoint_every_s", s.output.checkpoint_every_s}}},
-      {"render", toml::table{{"enabled", s.render.enabled},
-                             {"every_s", s.render.every_s},
-                             {"width", s.render.width},
-                             {"height", s.render.height},
-                             {"camera", s.render.camera},
-                             {"subjects", s.render.subjects}}}};
+      {"reward", reward},
+      {"output", fields_toml(s.output, kFollowingOutputFields)},
+      {"render", render}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;
 }
