@@ -6,7 +6,9 @@
 # stall CI; a target that stops at the bound short of RUNS fails the stage (its count is
 # printed), since the aim is RUNS executions per target. Exits non-zero on any crash, hang,
 # leak or UB report; the input that caused it is left in build-fuzz/artifacts/. Prints the
-# executions and seconds each target took.
+# executions and seconds each target took. SATSIM_FUZZ_SEED (default 1) seeds every target's
+# mutations, so a stage that fails in CI fails the same way here; 0 draws a new seed per run
+# (for searching further, not for CI).
 #   usage: tools/fuzz.sh [runs] [max_seconds]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +16,7 @@ runs="${1:-1000000}"
 max_seconds="${2:-900}"
 build="${SATSIM_FUZZ_BUILD:-build-fuzz}"
 jobs="${SATSIM_FUZZ_JOBS:-$(nproc)}"  # fuzzers running at once
+fuzz_seed="${SATSIM_FUZZ_SEED:-1}"
 # Slowest first (executions per second measured under ASan), so that the last to start are
 # the quick ones and the cores finish together.
 targets=(override_fuzz sweep_fuzz scenario_fuzz table_fuzz step_log_fuzz merge_csv_fuzz checkpoint_fuzz map_fuzz
@@ -52,12 +55,12 @@ run_one() {
   local target="$1" log="$build/$1.log"
   # -timeout: one input taking 10 s is a hang; -rss_limit_mb: 2 GB is a runaway allocation.
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$build/fuzz/$target" -runs="$runs" -max_total_time="$max_seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$(max_len "$target")" \
+    "$build/fuzz/$target" -runs="$runs" -seed="$fuzz_seed" -max_total_time="$max_seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$(max_len "$target")" \
     -dict="fuzz/${target%_fuzz}.dict" -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
     "$build/corpus/$target" >"$log" 2>&1
 }
 
-echo "== ${#targets[@]} targets, ${runs} executions each (at most ${max_seconds} s), ${jobs} at a time"
+echo "== ${#targets[@]} targets, ${runs} executions each (at most ${max_seconds} s), ${jobs} at a time, seed ${fuzz_seed}"
 for target in "${targets[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
   ( start=$SECONDS; status=0; run_one "$target" || status=$?; echo "$status" >"$build/$target.rc"
