@@ -248,6 +248,7 @@ std::string range_text(const Range& r) {
     return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " + format_number(r.max) +
            (r.max_open ? ")" : "]");
   if (has_min) return std::string(r.min_open ? "> " : ">= ") + format_number(r.min);
+  if (!has_max) return "any";
   return std::string(r.max_open ? "< " : "<= ") + format_number(r.max);
 }
 

@@ -78,7 +78,8 @@ inline constexpr Range closed(double lo, double hi) { return {lo, hi, false, fal
 inline constexpr Range open_closed(double lo, double hi) { return {lo, hi, true, false}; }
 inline constexpr Range unit_interval() { return {0.0, 1.0, false, false}; }
 
-// "(0, 0.5]", "[0, 500]", "> 0", ">= 0": a range as errors and scenarios/README.md write it.
+// "(0, 0.5]", "[0, 500]", "> 0", ">= 0", "any": a range as errors and scenarios/README.md
+// write it.
 std::string range_text(const Range& r);
 
 class Section {

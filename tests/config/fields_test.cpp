@@ -3,6 +3,7 @@
 // range as the list (the README is a user's only view of them).
 #include "config/fields.h"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "config/following_fields.h"
+#include "config/gridworld_fields.h"
 #include "config/scenario.h"
 #include "core/number_text.h"
 #include "tests/support/input_error_of.h"
@@ -33,6 +35,20 @@ struct Row {
   std::vector<std::string> cells;
 };
 
+// "10^6" as the loader's messages write it, "1000000".
+std::string powers_written_out(std::string cell) {
+  for (std::size_t at = cell.find("10^"); at != std::string::npos; at = cell.find("10^", at)) {
+    std::size_t end = at + 3;
+    while (end < cell.size() && std::isdigit(static_cast<unsigned char>(cell[end]))) ++end;
+    if (end == at + 3) {
+      at = end;
+      continue;
+    }
+    cell.replace(at, end - at, "1" + std::string(std::stoul(cell.substr(at + 3, end - at - 3)), '0'));
+  }
+  return cell;
+}
+
 std::vector<Row> key_rows(const std::string& text) {
   std::vector<Row> rows;
   std::istringstream lines(text);
@@ -40,7 +56,7 @@ std::vector<Row> key_rows(const std::string& text) {
     if (line.rfind("| `", 0) != 0) continue;
     Row row;
     std::istringstream cs(line.substr(1));
-    for (std::string c; std::getline(cs, c, '|');) row.cells.push_back(c.substr(1, c.size() - 2));
+    for (std::string c; std::getline(cs, c, '|');) row.cells.push_back(powers_written_out(c.substr(1, c.size() - 2)));
     const std::string& first = row.cells[0];
     for (std::size_t a = first.find('`'); a != std::string::npos; a = first.find('`', first.find('`', a + 1) + 1)) {
       std::string key = first.substr(a + 1, first.find('`', a + 1) - a - 1);
@@ -105,7 +121,8 @@ void expect_rows(const std::vector<Row>& rows, const std::string& section, const
     if (std::holds_alternative<double S::*>(f.member))
       EXPECT_NE(found->cells[3].find(range_text(f.range)), std::string::npos) << key << ": " << range_text(f.range);
     else if (std::holds_alternative<int S::*>(f.member))
-      EXPECT_NE(found->cells[3].find(shortest_number(f.range.min) + " .. " + shortest_number(f.range.max)),
+      EXPECT_NE(found->cells[3].find(std::to_string(static_cast<long long>(f.range.min)) + " .. " +
+                                     std::to_string(static_cast<long long>(f.range.max))),
                 std::string::npos)
           << key;
   }
@@ -114,7 +131,12 @@ void expect_rows(const std::vector<Row>& rows, const std::string& section, const
 TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   const std::string text = readme();
   ASSERT_FALSE(text.empty());
-  const std::vector<Row> rows = key_rows(text);
+  // Both modes have [learner] and [output]: each mode's rows are read from its own part.
+  const std::size_t grid_at = text.find("## Gridworld"), following_at = text.find("## Car-following");
+  ASSERT_NE(grid_at, std::string::npos);
+  ASSERT_NE(following_at, std::string::npos);
+  const std::vector<Row> rows = key_rows(text.substr(following_at));
+  const std::vector<Row> grid_rows = key_rows(text.substr(grid_at, following_at - grid_at));
   const FollowingScenario s = std::get<FollowingScenario>(
       load_scenario_text("mode = \"car_following\"\n", "f.toml", SATSIM_SOURCE_DIR "/scenarios", {}).spec);
   expect_rows(rows, "simulation", s.phases, kSimulationFields);
@@ -140,6 +162,16 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   expect_rows(rows, "reward", s.learner, kReinforcerFields);
   expect_rows(rows, "output", s.output, kFollowingOutputFields);
   expect_rows(rows, "render", s.render, kRenderFields);
+  const GridScenario g = std::get<GridScenario>(
+      load_scenario_text("mode = \"gridworld\"\n[world]\nmap_text = \"SG\"\n", "g.toml", SATSIM_SOURCE_DIR, {}).spec);
+  expect_rows(grid_rows, "world", g, kGridWorldFields);
+  expect_rows(grid_rows, "world.random", g.random, kRandomWorldFields);
+  expect_rows(grid_rows, "world.random", g, kRandomWorldCountFields);
+  expect_rows(grid_rows, "world.corridor", grid::CorridorWorldSpec{}, kCorridorWorldFields);
+  expect_rows(grid_rows, "rewards", g.rewards, kGridRewardFields);
+  expect_rows(grid_rows, "learner", g.learner, kGridLearnerFields);
+  expect_rows(grid_rows, "experiment", g.experiment, kGridExperimentFields);
+  expect_rows(grid_rows, "output", g, kGridOutputFields);
   // The glance distributions' keys are "<prefix><key>" (config/following_fields.h).
   const Row* glances = nullptr;
   for (const Row& r : rows)
