@@ -57,7 +57,7 @@ satsim_runner_library(dispatch mode_dispatch.cpp)
 target_link_libraries(satsim_runner_dispatch PUBLIC satsim_runner_sweep satsim_runner_gridworld satsim_runner_following)
 # satsim check (expectations against runs) and what `satsim validate` checks, shared with python/.
 satsim_runner_library(check check/check.cpp check/validate_file.cpp)
-target_link_libraries(satsim_runner_check PUBLIC satsim_runner_dispatch satsim_runner_sweep)
+target_link_libraries(satsim_runner_check PUBLIC satsim_runner_dispatch satsim_runner_sweep satsim_runner_output)
 
 add_library(satsim_runner INTERFACE)
 target_link_libraries(satsim_runner INTERFACE satsim_runner_stats satsim_runner_pool satsim_runner_checkpoint

@@ -44,19 +44,6 @@ std::vector<std::filesystem::path> run_inputs(const std::string& file, const con
   return inputs;
 }
 
-void run_scenario_into(const config::ScenarioSpec& spec, int threads, const std::filesystem::path& dir) {
-  if (const auto* grid = std::get_if<config::GridScenario>(&spec)) {
-    ExperimentOptions eo;
-    eo.threads = threads;
-    gridworld_outputs(*grid, run_grid_experiment(*grid, eo)).write_to(dir);
-  } else {
-    const auto& f = std::get<config::FollowingScenario>(spec);
-    FollowingOptions fo;
-    fo.threads = threads;
-    following_outputs(f, run_following(f, fo)).write_to(dir);
-  }
-}
-
 void build_run_inputs(const config::ScenarioSpec& spec) {
   if (const auto* grid = std::get_if<config::GridScenario>(&spec))
     (void)build_worlds(*grid);

@@ -36,10 +36,6 @@ std::string describe_checkpoint(const config::ScenarioSpec& spec, const std::fil
 // what an output folder replaced whole must not hold.
 std::vector<std::filesystem::path> run_inputs(const std::string& file, const config::ScenarioSpec& spec);
 
-// Runs the scenario and writes every output into `dir`, as `satsim run --out dir` would
-// (no progress, no checkpoints). `threads` does not change the outputs.
-void run_scenario_into(const config::ScenarioSpec& spec, int threads, const std::filesystem::path& dir);
-
 // Builds what the scenario's run starts from — its worlds (random ones drawn) or its
 // car-following population — so a file that loads but cannot run fails before it runs.
 void build_run_inputs(const config::ScenarioSpec& spec);

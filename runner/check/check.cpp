@@ -14,6 +14,7 @@
 #include "core/input_error.h"
 #include "core/number_text.h"
 #include "runner/mode_dispatch.h"
+#include "runner/output/run_folder.h"
 
 namespace satsim::runner {
 namespace {
@@ -224,7 +225,11 @@ ScenarioCheck check_scenario(const std::filesystem::path& file, const CheckOptio
     if (ex.empty())
       throw InputError({check.file, 0, 0}, "expectations", "nothing to check (no [expectations] table)");
     dir = make_temp_dir();
-    run_scenario_into(loaded.spec, options.threads, dir);
+    RunRequest request;  // as `satsim run --out dir` runs it: the outputs checked are the ones users get
+    request.threads = options.threads;
+    request.out_dir = dir;
+    request.origin = run_origin(file);
+    (void)run_scenario(loaded.spec, request);
     const std::string summary = read_file(dir / "summary.json", kMaxStateBytes);
     check.rows = evaluate_bands(ex.bands, summary);
     std::map<std::string, std::string> changed;
