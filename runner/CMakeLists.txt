@@ -46,7 +46,7 @@ satsim_runner_library(sweep sweep/file.cpp sweep/plan.cpp sweep/runs.cpp sweep/g
   sweep/figures.cpp sweep/results.cpp sweep/merge_hint.cpp sweep/gridworld_runs.cpp sweep/gridworld_merge.cpp
   sweep/following_runs.cpp)
 target_link_libraries(satsim_runner_sweep PUBLIC satsim_runner_gridworld satsim_runner_following satsim_runner_stats
-  satsim_runner_pool satsim_runner_output)
+  satsim_runner_pool satsim_runner_checkpoint satsim_runner_output)
 # satsim bench paper: Section 4 as sweeps at a scale, and the report beside the paper's tables.
 satsim_runner_library(paper paper/sweeps.cpp paper/report.cpp)
 target_link_libraries(satsim_runner_paper PUBLIC satsim_runner_sweep satsim_runner_gridworld satsim_runner_stats

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <optional>
+#include <system_error>
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/number_text.h"
+#include "runner/checkpoint/file.h"
+#include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/outputs.h"
 #include "runner/output/run_folder.h"
 #include "runner/sweep/eta.h"
@@ -53,6 +57,22 @@ namespace {
 std::size_t learners_of(const config::GridScenario& s) {
   return s.algorithms.size() * static_cast<std::size_t>(s.random_world ? s.worlds : 1) *
          static_cast<std::size_t>(s.experiment.learners);
+}
+
+// What a stopped or killed attempt at this run left in its folder: the checkpoint to go on
+// from. One of another scenario (the sweep's base changed since) or unreadable is passed
+// over: the run starts afresh and overwrites it, which gives the same bytes.
+std::optional<GridCheckpoint> checkpoint_left_in(const std::filesystem::path& run_dir,
+                                                 const config::GridScenario& s) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(checkpoint_state_path(run_dir), ec)) return std::nullopt;
+  remove_stale_temporaries(run_dir);
+  try {
+    const CheckpointFile f = read_checkpoint_for(run_dir, kGridworldMode, scenario_hash(config::ScenarioSpec(s)));
+    return decode_grid_checkpoint(f.payload, checkpoint_state_path(run_dir).string(), grid_checkpoint_shape(s));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -112,8 +132,13 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
       [&](std::size_t k, int threads) {
         const Pending& p = pending[k];
         const auto& scenario = (*p.part->scenarios)[p.index];
+        const std::filesystem::path run_dir = p.part->dir / "runs" / p.part->plan->runs[p.index].id;
         ExperimentOptions eo;
         eo.threads = threads;
+        eo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
+        eo.checkpoint_every_s = scenario.checkpoint_every_s;
+        const std::optional<GridCheckpoint> left = checkpoint_left_in(run_dir, scenario);
+        if (left) eo.resume = &*left;
         std::size_t counted = 0;  // this run's learners in learners_done
         eta.start(k, seconds(), threads);
         eo.progress = [&](std::size_t done, std::size_t) {
@@ -127,7 +152,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
         files.add("done", p.marker);  // a folder with `done` holds the whole run
-        replace_folder(p.part->dir / "runs" / p.part->plan->runs[p.index].id, files);  // whole, never mixed
+        replace_folder(run_dir, files);  // whole, never mixed; the checkpoint goes with the old folder
         for (const auto& r : results) steps.fetch_add(r.env_steps);
       },
       progress, start);
