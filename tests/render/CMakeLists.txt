@@ -11,6 +11,7 @@ satsim_add_test(render_test
     hud_test.cpp
     time_series_test.cpp
     line_chart_test.cpp
+    axis_ticks_test.cpp
     policy_map_test.cpp
     episode_test.cpp
     gridworld_picture_test.cpp

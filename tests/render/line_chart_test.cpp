@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-#include "render/axis_ticks.h"
 #include "tests/render/golden.h"
 #include "tests/render/test_scenes.h"
 
@@ -23,20 +22,6 @@ std::pair<int, int> pixel(const LineChart& c, double x0, double x1, double x, do
 Image draw(const LineChart& c) {
   Renderer r(16, 16);
   return render_chart_grid(r, {c}, 1, kArea.w, kArea.h);
-}
-
-TEST(AxisTicks, StepsAreOneTwoFiveAndLabelsHaveNoMinusZero) {
-  EXPECT_DOUBLE_EQ(nice_step(10.0, 5), 2.0);
-  EXPECT_DOUBLE_EQ(nice_step(1.0, 4), 0.5);
-  EXPECT_DOUBLE_EQ(nice_step(0.03, 3), 0.01);
-  const std::vector<double> ticks = tick_values(-0.2, 0.4, 0.2);
-  ASSERT_EQ(ticks.size(), 4u);
-  EXPECT_EQ(ticks[1], 0.0);
-  EXPECT_EQ(tick_label(ticks[2], 0.2), "0.2");
-  EXPECT_EQ(tick_label(0.05, 0.05), "0.05");
-  EXPECT_EQ(tick_label(2000, 2000), "2000");
-  EXPECT_EQ(tick_label(-1e-17, 0.5), "0.0");
-  EXPECT_EQ(tick_values(0, 10000, 2000).size(), 6u);
 }
 
 TEST(LineChart, YRangeIncludesIntervalsAndZeroUnlessFixed) {
