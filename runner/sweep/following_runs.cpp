@@ -20,6 +20,7 @@
 #include "core/csv.h"
 #include "core/number_text.h"
 #include "core/rng.h"
+#include "runner/following/checkpoint.h"
 #include "runner/following/outputs.h"
 #include "runner/output/run_folder.h"
 #include "runner/stats/report_text.h"
@@ -129,13 +130,22 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
       pending.size(), options.threads,
       [&](std::size_t k, int threads) {
         const std::size_t i = pending[k];
+        const std::filesystem::path run_dir = dir / "runs" / plan.runs[i].id;
         FollowingOptions fo;
         fo.threads = threads;
+        fo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
+        fo.checkpoint_every_s = scenarios[i].output.checkpoint_every_s;
+        const std::optional<FollowingCheckpoint> left =
+            checkpoint_left_in(run_dir, kFollowingMode, config::ScenarioSpec(scenarios[i]), [&](const CheckpointFile& f) {
+              return decode_following_checkpoint(f.payload, checkpoint_state_path(run_dir).string(), scenarios[i],
+                                                 run_dir);
+            });
+        if (left) fo.resume = &*left;
         const FollowingResult r = run_following(scenarios[i], fo);
         OutputSet files = following_outputs(scenarios[i], r);
         files.add(kMetricsFile, sweep_following_csv(files.files().at("summary.json")));
         files.add("done", markers[i]);  // a folder with `done` holds the whole run
-        replace_folder(dir / "runs" / plan.runs[i].id, files);  // whole, never mixed with a killed attempt
+        replace_folder(run_dir, files);  // whole, never mixed with a killed attempt; the checkpoint goes too
         std::uint64_t n = r.training ? r.training->metrics.steps : 0;
         for (const auto& sr : r.subjects) n += sr.haptic.steps + sr.passive.steps;
         steps.fetch_add(n);

@@ -4,12 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <optional>
-#include <system_error>
 
 #include "config/scenario.h"
 #include "core/atomic_file.h"
 #include "core/number_text.h"
-#include "runner/checkpoint/file.h"
 #include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/outputs.h"
 #include "runner/output/run_folder.h"
@@ -57,22 +55,6 @@ namespace {
 std::size_t learners_of(const config::GridScenario& s) {
   return s.algorithms.size() * static_cast<std::size_t>(s.random_world ? s.worlds : 1) *
          static_cast<std::size_t>(s.experiment.learners);
-}
-
-// What a stopped or killed attempt at this run left in its folder: the checkpoint to go on
-// from. One of another scenario (the sweep's base changed since) or unreadable is passed
-// over: the run starts afresh and overwrites it, which gives the same bytes.
-std::optional<GridCheckpoint> checkpoint_left_in(const std::filesystem::path& run_dir,
-                                                 const config::GridScenario& s) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(checkpoint_state_path(run_dir), ec)) return std::nullopt;
-  remove_stale_temporaries(run_dir);
-  try {
-    const CheckpointFile f = read_checkpoint_for(run_dir, kGridworldMode, scenario_hash(config::ScenarioSpec(s)));
-    return decode_grid_checkpoint(f.payload, checkpoint_state_path(run_dir).string(), grid_checkpoint_shape(s));
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
 }
 
 }  // namespace
@@ -137,7 +119,11 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         eo.threads = threads;
         eo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
         eo.checkpoint_every_s = scenario.checkpoint_every_s;
-        const std::optional<GridCheckpoint> left = checkpoint_left_in(run_dir, scenario);
+        const std::optional<GridCheckpoint> left =
+            checkpoint_left_in(run_dir, kGridworldMode, config::ScenarioSpec(scenario), [&](const CheckpointFile& f) {
+              return decode_grid_checkpoint(f.payload, checkpoint_state_path(run_dir).string(),
+                                            grid_checkpoint_shape(scenario));
+            });
         if (left) eo.resume = &*left;
         std::size_t counted = 0;  // this run's learners in learners_done
         eta.start(k, seconds(), threads);

@@ -1,7 +1,8 @@
 #pragma once
 // What the sweep executors of both modes share (runner/sweep/gridworld_runs.h,
 // runner/sweep/following_runs.h): how they are asked to run, how they report progress and
-// what they did, and whether a run's folder already holds it (its `done` marker).
+// what they did, whether a run's folder already holds it (its `done` marker), and the
+// checkpoint a stopped or killed attempt at it left there.
 
 #include <cstdint>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "config/scenario.h"
 #include "core/input_error.h"
+#include "runner/checkpoint/file.h"
 #include "runner/sweep/plan.h"
 
 namespace satsim::runner {
@@ -50,6 +52,24 @@ std::string run_marker(const SweepRun& run, const config::ScenarioSpec& scenario
 // Whether `run_dir` holds a finished run whose `done` file is exactly `marker` (each mode
 // writes its marker from the run's id and the hash of its effective scenario).
 bool run_finished(const std::filesystem::path& run_dir, const std::string& marker);
+
+// The checkpoint a stopped or killed attempt at a run left in `run_dir` (a run in flight
+// checkpoints into its own folder as `satsim run` does), decoded by decode(file) for its
+// mode; nullopt when there is none. One of another scenario (the base changed since) or
+// one that does not decode is passed over: the run starts afresh and overwrites it, which
+// gives the same bytes.
+template <class Decode>
+auto checkpoint_left_in(const std::filesystem::path& run_dir, const char* mode, const config::ScenarioSpec& spec,
+                        Decode&& decode) -> std::optional<decltype(decode(std::declval<const CheckpointFile&>()))> {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(checkpoint_state_path(run_dir), ec)) return std::nullopt;
+  remove_stale_temporaries(run_dir);
+  try {
+    return decode(read_checkpoint_for(run_dir, mode, scenario_hash(spec)));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
 
 // Every run's scenario of a sweep whose base is a `Scenario` (an alternative of
 // config::ScenarioSpec), loaded by load_sweep_run and each then passed to check(scenario,

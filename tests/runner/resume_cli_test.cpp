@@ -279,59 +279,88 @@ TEST(ResumeCliInput, NoCheckpointNoFileAndAnotherOutFolderAreBadInput) {
   EXPECT_FALSE(fs::exists(work() / "elsewhere"));
 }
 
-// A gridworld sweep's runs checkpoint as `satsim run` does, into their own folders: a sweep
-// stopped (SIGTERM) or killed (SIGKILL) mid-run goes on from there when the same command is
-// given again, and every run's outputs equal an uninterrupted sweep's.
-class ResumeSweepCli : public testing::TestWithParam<int> {
+// A sweep's runs checkpoint as `satsim run` does, into their own folders: a sweep stopped
+// (SIGTERM) or killed (SIGKILL) mid-run goes on from there when the same command is given
+// again, and every run's outputs equal an uninterrupted sweep's.
+struct SweepCase {
+  std::string name;
+  std::string base;       // under scenarios/
+  std::string settings;   // the sweep file's [set] lines: a small run that checkpoints often
+  std::string saved;      // a file of a run's checkpoint folder that makes the interruption interesting
+  int signal;
+  friend void PrintTo(const SweepCase& c, std::ostream* os) { *os << c.name; }
+};
+
+std::vector<SweepCase> sweep_cases() {
+  std::vector<SweepCase> out;
+  for (int signal : {SIGTERM, SIGKILL}) {
+    const std::string by = signal == SIGTERM ? "_sigterm" : "_sigkill";
+    out.push_back({"gridworld" + by, "default.toml",
+                   "\"experiment.learners\" = 4\n\"experiment.epochs\" = 4000\n"
+                   "\"learner.algorithms\" = [\"satisficing\", \"softmax\"]\n\"output.pictures\" = false\n"
+                   "\"output.checkpoint_every_s\" = 0.2\n",
+                   "state.ckpt", signal});
+    out.push_back({"car_following" + by, "following/default.toml",
+                   "\"render.enabled\" = false\n\"phases.test.subjects\" = 6\n\"simulation.test_duration_s\" = 200\n"
+                   "\"output.checkpoint_every_s\" = 0.001\n",
+                   "logs/train.csv", signal});  // trained; sweeps keep no segment logs
+  }
+  return out;
+}
+
+class ResumeSweepCli : public testing::TestWithParam<SweepCase> {
  protected:
-  static fs::path sweep_file() {
-    const fs::path file = work() / "resume_sweep.toml";
-    if (!fs::exists(file)) {
-      fs::create_directories(work());
-      std::ofstream(file) << "base = \"" << (kScenarios / "default.toml").string() << "\"\nseeds = 2\n[set]\n"
-                          << "\"experiment.learners\" = 4\n\"experiment.epochs\" = 4000\n"
-                          << "\"learner.algorithms\" = [\"satisficing\", \"softmax\"]\n"
-                          << "\"output.pictures\" = false\n\"output.checkpoint_every_s\" = 0.2\n";
-    }
+  fs::path sweep_file() const {
+    const fs::path file = work() / (GetParam().name + "_sweep.toml");
+    fs::create_directories(work());
+    std::ofstream(file) << "base = \"" << (kScenarios / GetParam().base).string() << "\"\nseeds = 2\n[set]\n"
+                        << GetParam().settings;
     return file;
   }
-  static std::vector<std::string> sweep_into(const fs::path& out, const std::string& threads) {
-    return {"sweep", sweep_file().string(), "--out", out.string(), "--threads", threads, "--progress", "never"};
+  std::vector<std::string> sweep_into(const fs::path& file, const fs::path& out, const std::string& threads) const {
+    return {"sweep", file.string(), "--out", out.string(), "--threads", threads, "--progress", "never"};
   }
-  static bool a_run_checkpointed(const fs::path& out) {
+  bool a_run_checkpointed(const fs::path& out) const {
     std::error_code ec;
     for (const auto& run : fs::directory_iterator(out / "runs", ec))
-      if (fs::exists(run.path() / "checkpoint/state.ckpt")) return true;
+      if (fs::exists(run.path() / "checkpoint/state.ckpt") && fs::exists(run.path() / "checkpoint" / GetParam().saved))
+        return true;
+    return false;
+  }
+  bool any_checkpoint(const fs::path& out) const {
+    std::error_code ec;
+    for (const auto& run : fs::directory_iterator(out / "runs", ec))
+      if (fs::exists(run.path() / "checkpoint")) return true;
     return false;
   }
 };
 
 TEST_P(ResumeSweepCli, StoppedOrKilledSweepGoesOnFromItsRunsCheckpoints) {
-  const int signal = GetParam();
-  const fs::path ref = work() / ("sweep_reference_" + std::to_string(signal));
-  const fs::path out = work() / ("sweep_stopped_" + std::to_string(signal));
-  const fs::path log = work() / ("sweep_" + std::to_string(signal) + ".log");
+  const fs::path file = sweep_file();
+  const fs::path ref = work() / (GetParam().name + "_sweep_reference");
+  const fs::path out = work() / (GetParam().name + "_sweep_stopped");
+  const fs::path log = work() / (GetParam().name + "_sweep.log");
   fs::remove_all(ref);
   fs::remove_all(out);
-  int status = run(sweep_into(ref, "2"), log);
+  int status = run(sweep_into(file, ref, "2"), log);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_all(log);
 
-  const pid_t pid = spawn(sweep_into(out, "2"), log);
+  const pid_t pid = spawn(sweep_into(file, out, "2"), log);
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_until(pid, [&] { return a_run_checkpointed(out); }, &status))
       << "the sweep ended (status " << status << ") before a run checkpointed:\n" << read_all(log);
-  ASSERT_EQ(kill(pid, signal), 0);
+  ASSERT_EQ(kill(pid, GetParam().signal), 0);
   status = wait_for(pid);
-  if (signal == SIGTERM) {
+  if (GetParam().signal == SIGTERM) {
     ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping cleanly";
     EXPECT_EQ(WEXITSTATUS(status), 143);
-    EXPECT_TRUE(a_run_checkpointed(out)) << "the stop dropped the runs in flight";
+    EXPECT_TRUE(any_checkpoint(out)) << "the stop dropped the runs in flight";
     EXPECT_FALSE(has_temporaries(out)) << "a half-written file was left";
   }
 
-  status = run(sweep_into(out, "1"), log);
+  status = run(sweep_into(file, out, "1"), log);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_all(log);
-  EXPECT_FALSE(a_run_checkpointed(out)) << "a finished run keeps no checkpoint";
+  EXPECT_FALSE(any_checkpoint(out)) << "a finished run keeps no checkpoint";
   std::vector<std::string> runs;
   for (const auto& r : fs::directory_iterator(ref / "runs")) runs.push_back(r.path().filename().string());
   ASSERT_EQ(runs.size(), 2u);
@@ -342,7 +371,7 @@ TEST_P(ResumeSweepCli, StoppedOrKilledSweepGoesOnFromItsRunsCheckpoints) {
   EXPECT_EQ(read_all(ref / "results.csv"), read_all(out / "results.csv"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, ResumeSweepCli, testing::Values(SIGTERM, SIGKILL),
-                         [](const testing::TestParamInfo<int>& p) { return p.param == SIGTERM ? "sigterm" : "sigkill"; });
+INSTANTIATE_TEST_SUITE_P(ModesAndSignals, ResumeSweepCli, testing::ValuesIn(sweep_cases()),
+                         [](const testing::TestParamInfo<SweepCase>& p) { return p.param.name; });
 
 }  // namespace
