@@ -87,7 +87,25 @@ inline constexpr std::array kSyntheticDriverFields{
     number("max_compensation_N", &car::SyntheticDriverParams::max_compensation_N, closed(0.0, 1000.0), "N"),
 };
 
-// [drivers.population]: the two shares; the [lo, hi] draws are read beside them.
+// [drivers.population]: what each driver draws uniformly from [lo, hi] (a two-number list,
+// both ends in `range`, lo <= hi), then the two shares.
+struct DrawField {
+  std::string_view key;
+  car::UniformRange car::PopulationParams::*member;
+  Range range;
+};
+inline constexpr std::array kPopulationDrawFields{
+    DrawField{"max_accel_mps2", &car::PopulationParams::max_accel_mps2, closed(0.1, 10.0)},
+    DrawField{"comfort_decel_mps2", &car::PopulationParams::comfort_decel_mps2, closed(0.1, 10.0)},
+    DrawField{"min_gap_m", &car::PopulationParams::min_gap_m, closed(0.0, 20.0)},
+    DrawField{"time_headway_s", &car::PopulationParams::time_headway_s, closed(0.1, 5.0)},
+    DrawField{"desired_speed_mps", &car::PopulationParams::desired_speed_mps, closed(1.0, 60.0)},
+    DrawField{"reaction_delay_s", &car::PopulationParams::reaction_delay_s, closed(0.0, 3.0)},
+    DrawField{"gap_noise_rel_sd", &car::PopulationParams::gap_noise_rel_sd, closed(0.0, 0.5)},
+    DrawField{"closing_speed_noise_sd_mps", &car::PopulationParams::closing_speed_noise_sd_mps, closed(0.0, 5.0)},
+    DrawField{"foot_transfer_s", &car::PopulationParams::foot_transfer_s, closed(0.0, 2.0)},
+    DrawField{"eyes_off_median_s", &car::PopulationParams::eyes_off_median_s, closed(0.1, 10.0)},
+};
 inline constexpr std::array kPopulationShareFields{
     number("give_way_share", &car::PopulationParams::give_way_share, unit_interval()),
     number("resist_share", &car::PopulationParams::resist_share, unit_interval()),

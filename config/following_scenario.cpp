@@ -171,17 +171,7 @@ void read_lead(Section& root, FollowingScenario& s, const std::filesystem::path&
 }
 
 void read_population(Section& sec, car::PopulationParams& p) {
-  p.max_accel_mps2 = range_pair(sec, "max_accel_mps2", p.max_accel_mps2, closed(0.1, 10.0));
-  p.comfort_decel_mps2 = range_pair(sec, "comfort_decel_mps2", p.comfort_decel_mps2, closed(0.1, 10.0));
-  p.min_gap_m = range_pair(sec, "min_gap_m", p.min_gap_m, closed(0.0, 20.0));
-  p.time_headway_s = range_pair(sec, "time_headway_s", p.time_headway_s, closed(0.1, 5.0));
-  p.desired_speed_mps = range_pair(sec, "desired_speed_mps", p.desired_speed_mps, closed(1.0, 60.0));
-  p.reaction_delay_s = range_pair(sec, "reaction_delay_s", p.reaction_delay_s, closed(0.0, 3.0));
-  p.gap_noise_rel_sd = range_pair(sec, "gap_noise_rel_sd", p.gap_noise_rel_sd, closed(0.0, 0.5));
-  p.closing_speed_noise_sd_mps =
-      range_pair(sec, "closing_speed_noise_sd_mps", p.closing_speed_noise_sd_mps, closed(0.0, 5.0));
-  p.foot_transfer_s = range_pair(sec, "foot_transfer_s", p.foot_transfer_s, closed(0.0, 2.0));
-  p.eyes_off_median_s = range_pair(sec, "eyes_off_median_s", p.eyes_off_median_s, closed(0.1, 10.0));
+  for (const DrawField& f : kPopulationDrawFields) p.*f.member = range_pair(sec, f.key, p.*f.member, f.range);
   read_fields(sec, p, kPopulationShareFields);
   if (p.give_way_share + p.resist_share > 1.0) sec.fail("resist_share", "give_way_share + resist_share must be <= 1");
   sec.finish();
@@ -435,16 +425,8 @@ toml::table drivers_toml(const FollowingScenario& s) {
   const car::DistractionParams& d = s.distraction;
   toml::table synthetic = fields_toml(s.driver_base, kSyntheticDriverFields);
   write_fields(synthetic, s.driver_base.idm, kIdmFields);
-  toml::table population{{"max_accel_mps2", pair(p.max_accel_mps2)},
-                                 {"comfort_decel_mps2", pair(p.comfort_decel_mps2)},
-                                 {"min_gap_m", pair(p.min_gap_m)},
-                                 {"time_headway_s", pair(p.time_headway_s)},
-                                 {"desired_speed_mps", pair(p.desired_speed_mps)},
-                                 {"reaction_delay_s", pair(p.reaction_delay_s)},
-                                 {"gap_noise_rel_sd", pair(p.gap_noise_rel_sd)},
-                                 {"closing_speed_noise_sd_mps", pair(p.closing_speed_noise_sd_mps)},
-                                 {"foot_transfer_s", pair(p.foot_transfer_s)},
-                                 {"eyes_off_median_s", pair(p.eyes_off_median_s)}};
+  toml::table population;
+  for (const DrawField& f : kPopulationDrawFields) population.insert(f.key, pair(p.*f.member));
   write_fields(population, p, kPopulationShareFields);
   toml::table distraction = fields_toml(d.alert, kHapticAlertFields);
   write_lognormal(distraction, "eyes_off", d.eyes_off, false);

@@ -172,6 +172,18 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   expect_rows(grid_rows, "learner", g.learner, kGridLearnerFields);
   expect_rows(grid_rows, "experiment", g.experiment, kGridExperimentFields);
   expect_rows(grid_rows, "output", g, kGridOutputFields);
+  // The population's draws: "`key` [lo, hi]" in its `.*` row.
+  const Row* draws = nullptr;
+  for (const Row& r : rows)
+    if (!r.keys.empty() && r.keys[0] == "drivers.population.*") draws = &r;
+  ASSERT_NE(draws, nullptr);
+  for (const DrawField& f : kPopulationDrawFields) {
+    const car::UniformRange d = s.population.*f.member;
+    EXPECT_NE(draws->cells[3].find("`" + std::string(f.key) + "` [" + shortest_number(d.lo) + ", " +
+                                   shortest_number(d.hi) + "]"),
+              std::string::npos)
+        << f.key;
+  }
   // The glance distributions' keys are "<prefix><key>" (config/following_fields.h).
   const Row* glances = nullptr;
   for (const Row& r : rows)
