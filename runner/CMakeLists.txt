@@ -44,7 +44,7 @@ target_link_libraries(satsim_runner_following PUBLIC satsim_runner_stats satsim_
 # report, cluster scripts (docs/SWEEPS.md).
 satsim_runner_library(sweep sweep/file.cpp sweep/plan.cpp sweep/runs.cpp sweep/gridworld_results.cpp sweep/jobs.cpp sweep/eta.cpp sweep/emit.cpp
   sweep/figures.cpp sweep/results.cpp sweep/merge_hint.cpp sweep/gridworld_runs.cpp sweep/gridworld_merge.cpp
-  sweep/following_runs.cpp)
+  sweep/following_runs.cpp sweep/following_merge.cpp)
 target_link_libraries(satsim_runner_sweep PUBLIC satsim_runner_gridworld satsim_runner_following satsim_runner_stats
   satsim_runner_pool satsim_runner_checkpoint satsim_runner_output)
 # satsim bench paper: Section 4 as sweeps at a scale, and the report beside the paper's tables.

@@ -9,6 +9,7 @@
 #include "runner/gridworld/outputs.h"
 #include "runner/gridworld/run.h"
 #include "runner/output/run_folder.h"
+#include "runner/sweep/following_merge.h"
 #include "runner/sweep/following_runs.h"
 #include "runner/sweep/gridworld_merge.h"
 #include "runner/sweep/gridworld_runs.h"

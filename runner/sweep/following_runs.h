@@ -13,25 +13,17 @@
 // DIR/runs/<id>/ holds the run's car-following outputs (runner/following/outputs.h), plus
 //   sweep_following.csv   one row: the run's metrics (kFollowingSweepMetrics), what merge reads
 //   done                  written last, as for gridworld runs
-// results.csv: a row per run, index, id, replicate, seed, the axis values, the metrics.
-// report.md: per configuration (runs that differ only by seed) the mean, sd and 95 %
-// interval (Student t) of each metric across seeds; paired comparisons of each
-// configuration against the first of its group (the unpaired axes' values) on the runs
-// that share a seed: mean difference, its 95 % interval, Wilcoxon signed-rank p.
-// Wall-clock figures stay out of both (each run's summary.json and the sweep's stdout
-// have them), so the tables are the same bytes for any sharding and thread count.
+// The merge (results.csv and report.md from the runs' folders) is runner/sweep/following_merge.h.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "config/following_scenario.h"
-#include "config/toml_reader.h"
 #include "runner/following/experiment.h"
 #include "runner/sweep/file.h"
 #include "runner/sweep/plan.h"
 #include "runner/sweep/runs.h"
-#include "runner/sweep/tables.h"
 
 namespace satsim::runner {
 
@@ -41,7 +33,9 @@ inline constexpr const char* kFollowingSweepMetrics[] = {
     "subjects_better",        "collisions_haptic",       "collisions_passive",  "workload_haptic",
     "workload_passive",       "reversal_rate_haptic",    "reversal_rate_passive", "haptic_on_fraction",
     "policy_force_states",    "train_penalised_decisions"};
-
+// The file a run writes them to, and its header line (the metrics, comma-separated).
+inline constexpr const char* kFollowingSweepMetricsFile = "sweep_following.csv";
+std::string following_sweep_metrics_header();
 
 // Loads and checks every run's scenario as `satsim run` and `satsim validate` would
 // (including drawing its population). Throws InputError located in the sweep file.
@@ -56,8 +50,5 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
 // text, an undefined metric (danger_reduction without passive danger) empty. Taken from
 // the run's summary.json text, so the two never disagree.
 std::string sweep_following_csv(const std::string& summary_json);
-
-// results.csv and report.md from the plan and each run's folder (run_dirs[i] is run i's).
-SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::filesystem::path>& run_dirs);
 
 }  // namespace satsim::runner

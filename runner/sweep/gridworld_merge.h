@@ -1,7 +1,7 @@
 #pragma once
 // `satsim merge` of a gridworld sweep: its finished runs as one results table and one
 // report (docs/SWEEPS.md, "Results"). merge_sweep (runner/mode_dispatch.h) gathers the runs
-// from the shards and chooses this or the car-following merge (runner/sweep/following_runs.h).
+// from the shards and chooses this or the car-following merge (runner/sweep/following_merge.h).
 //
 // results.csv  a row per run and algorithm: index, id, replicate, seed, the axis values,
 //              then the pooled summary metrics of sweep_algorithms.csv (texts copied as written)

@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "config/scenario.h"
-#include "core/atomic_file.h"
 #include "core/number_text.h"
 #include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/outputs.h"
@@ -68,24 +67,15 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   const auto start = std::chrono::steady_clock::now();
   struct Pending {
     const SweepPart* part;
-    std::size_t index;
-    std::string marker;
+    PendingRun run;
   };
   SweepSummary summary;
   std::vector<Pending> pending;
   std::size_t offset = 0;
   for (const auto& part : parts) {
-    std::filesystem::create_directories(part.dir / "runs");
-    write_file_atomic(part.dir / "sweep_plan.toml", plan_toml(*part.plan));
-    for (const auto& run : part.plan->runs) {
-      if (!options.shard.contains(offset + run.index)) continue;
-      ++summary.in_shard;
-      std::string marker = run_marker(run, config::ScenarioSpec((*part.scenarios)[run.index]));
-      if (run_finished(part.dir / "runs" / run.id, marker))
-        ++summary.skipped;
-      else
-        pending.push_back({&part, run.index, std::move(marker)});
-    }
+    const auto scenario_of = [&](std::size_t i) { return config::ScenarioSpec((*part.scenarios)[i]); };
+    for (PendingRun& run : pending_runs(*part.plan, scenario_of, part.dir, options.shard, offset, summary))
+      pending.push_back({&part, std::move(run)});
     offset += part.plan->runs.size();
   }
 
@@ -94,7 +84,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   std::size_t learners_total = 0;
   std::vector<SweepEta::Run> eta_runs;
   for (const Pending& p : pending) {
-    const auto& scenario = (*p.part->scenarios)[p.index];
+    const auto& scenario = (*p.part->scenarios)[p.run.index];
     learners_total += learners_of(scenario);
     eta_runs.push_back({scenario.algorithms, learners_of(scenario) / std::max<std::size_t>(1, scenario.algorithms.size())});
   }
@@ -113,8 +103,8 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
       pending.size(), options.threads,
       [&](std::size_t k, int threads) {
         const Pending& p = pending[k];
-        const auto& scenario = (*p.part->scenarios)[p.index];
-        const std::filesystem::path run_dir = p.part->dir / "runs" / p.part->plan->runs[p.index].id;
+        const auto& scenario = (*p.part->scenarios)[p.run.index];
+        const std::filesystem::path run_dir = p.part->dir / "runs" / p.part->plan->runs[p.run.index].id;
         ExperimentOptions eo;
         eo.threads = threads;
         eo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
@@ -137,7 +127,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", sweep_worlds_csv(results));
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
-        files.add("done", p.marker);  // a folder with `done` holds the whole run
+        files.add("done", p.run.marker);  // a folder with `done` holds the whole run
         replace_folder(run_dir, files);  // whole, never mixed; the checkpoint goes with the old folder
         for (const auto& r : results) steps.fetch_add(r.env_steps);
       },

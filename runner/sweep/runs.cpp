@@ -22,4 +22,23 @@ bool run_finished(const std::filesystem::path& run_dir, const std::string& marke
   }
 }
 
+std::vector<PendingRun> pending_runs(const SweepPlan& plan,
+                                     const std::function<config::ScenarioSpec(std::size_t)>& scenario_of,
+                                     const std::filesystem::path& dir, const Shard& shard, std::size_t offset,
+                                     SweepSummary& summary) {
+  std::filesystem::create_directories(dir / "runs");
+  write_file_atomic(dir / "sweep_plan.toml", plan_toml(plan));
+  std::vector<PendingRun> pending;
+  for (const auto& run : plan.runs) {
+    if (!shard.contains(offset + run.index)) continue;
+    ++summary.in_shard;
+    std::string marker = run_marker(run, scenario_of(run.index));
+    if (run_finished(dir / "runs" / run.id, marker))
+      ++summary.skipped;
+    else
+      pending.push_back({run.index, std::move(marker)});
+  }
+  return pending;
+}
+
 }  // namespace satsim::runner

@@ -46,6 +46,22 @@ struct SweepSummary {
   double wall_s = 0;
 };
 
+// A run still to run: its index in its plan and the `done` marker it will write.
+struct PendingRun {
+  std::size_t index = 0;
+  std::string marker;
+};
+
+// The runs of `plan` in `shard` whose folder DIR/runs/<id> does not hold them finished
+// (run i counted as offset + i in the shard, for several plans run as one), in plan
+// order; scenario_of(i) is run i's scenario. Adds the runs in the shard and those
+// already finished to summary.in_shard and summary.skipped. Creates DIR/runs and writes
+// DIR/sweep_plan.toml first, so that every shard's folder holds the plan.
+std::vector<PendingRun> pending_runs(const SweepPlan& plan,
+                                     const std::function<config::ScenarioSpec(std::size_t)>& scenario_of,
+                                     const std::filesystem::path& dir, const Shard& shard, std::size_t offset,
+                                     SweepSummary& summary);
+
 // Text of a run's `done` marker: the run's id and the hash of its effective scenario.
 std::string run_marker(const SweepRun& run, const config::ScenarioSpec& scenario);
 

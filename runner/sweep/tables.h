@@ -1,6 +1,6 @@
 #pragma once
 // What `satsim merge` makes of a sweep's finished runs, in either mode
-// (runner/sweep/gridworld_merge.h, runner/sweep/following_runs.h).
+// (runner/sweep/gridworld_merge.h, runner/sweep/following_merge.h).
 
 #include <map>
 #include <string>

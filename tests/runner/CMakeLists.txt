@@ -28,6 +28,8 @@ target_sources(sweep_test PRIVATE sweep/merge_hint_test.cpp)
 target_sources(sweep_test PRIVATE stats/report_text_test.cpp)
 # Sweep runs on the worker pool: each run's share of the threads, progress; the sweep ETA.
 target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
+# Which runs of a shard are left to run (runner/sweep/runs.h), for either mode.
+target_sources(sweep_test PRIVATE sweep/runs_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
