@@ -173,7 +173,7 @@ inline constexpr std::array kTrainPhaseFields{
     number("time_headway_s", &TrainerSpec::time_headway_s, closed(0.0, 5.0), "s"),
 };
 
-// [phases.test]: the phase's settings, then the danger threshold (the scenario's own).
+// [phases.test]
 inline constexpr std::array kTestPhaseFields{
     integer("subjects", &PhaseSpec::subjects, 1, 1000, "count"),
     flag("distracted", &PhaseSpec::subjects_distracted),
@@ -182,12 +182,10 @@ inline constexpr std::array kTestPhaseFields{
     number("effort_margin_share", &PhaseSpec::effort_margin_share, closed(0.0, 10.0), "share"),
     number("reversal_margin_per_s", &PhaseSpec::reversal_margin_per_s, closed(0.0, 100.0), "1/s"),
     number("reversal_margin_share", &PhaseSpec::reversal_margin_share, closed(0.0, 10.0), "share"),
-};
-inline constexpr std::array kDangerFields{
-    number("danger_headway_s", &FollowingScenario::danger_headway_s, above(0.0), "s"),
+    number("danger_headway_s", &PhaseSpec::danger_headway_s, above(0.0), "s"),
 };
 
-// [reward]: the comfort thresholds, then the reinforcers (the learner's).
+// [reward]: the comfort thresholds (RewardSpec::comfort), then the reinforcers.
 inline constexpr std::array kComfortFields{
     number("window_s", &car::ComfortParams::window_s, open_closed(0.0, 60.0), "s"),
     number("effort_low_N", &car::ComfortParams::effort_low_N, above(0.0), "N"),
@@ -197,9 +195,9 @@ inline constexpr std::array kComfortFields{
     number("intent_deadband", &car::ComfortParams::intent_deadband, at_least(0.0), "travel"),
 };
 inline constexpr std::array kReinforcerFields{
-    number("reward", &FollowingLearnerSpec::reward, above(0.0), "reinforcer"),
-    number("collision_penalty", &FollowingLearnerSpec::collision_penalty, above(0.0), "reinforcer"),
-    number("danger_penalty", &FollowingLearnerSpec::danger_penalty, closed(0.0, 1e6), "reinforcer"),
+    number("reward", &RewardSpec::reward, above(0.0), "reinforcer"),
+    number("collision_penalty", &RewardSpec::collision_penalty, above(0.0), "reinforcer"),
+    number("danger_penalty", &RewardSpec::danger_penalty, closed(0.0, 1e6), "reinforcer"),
 };
 
 inline constexpr std::array kFollowingOutputFields{

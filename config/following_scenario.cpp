@@ -301,10 +301,10 @@ void read_learner(Section& root, FollowingScenario& s) {
   l.seed = sec->seed("seed", l.seed);
   if (l.max_hold_s > 0.0 && l.max_hold_s < std::max(l.train_hold_s, l.test_hold_s))
     sec->fail("max_hold_s", "must be 0 (no cap) or at least train_hold_s and test_hold_s");
-  s.sensors.headway_edges_s =
-      fixed_list<8>(*sec, "headway_edges_s", s.sensors.headway_edges_s, above(0.0), true);
-  s.sensors.inverse_ttc_edges_per_s =
-      fixed_list<8>(*sec, "inverse_ttc_edges_per_s", s.sensors.inverse_ttc_edges_per_s, closed(-10.0, 10.0), true);
+  s.learner.sensors.headway_edges_s =
+      fixed_list<8>(*sec, "headway_edges_s", s.learner.sensors.headway_edges_s, above(0.0), true);
+  s.learner.sensors.inverse_ttc_edges_per_s =
+      fixed_list<8>(*sec, "inverse_ttc_edges_per_s", s.learner.sensors.inverse_ttc_edges_per_s, closed(-10.0, 10.0), true);
   sec->finish();
 }
 
@@ -334,7 +334,6 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
   }
   if (auto t = sec->section("test")) {
     read_fields(*t, p, kTestPhaseFields);
-    read_fields(*t, s, kDangerFields);
     t->finish();
   }
   sec->finish();
@@ -343,10 +342,10 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
 void read_reward(Section& root, FollowingScenario& s) {
   auto sec = root.section("reward");
   if (!sec) return;
-  car::ComfortParams& c = s.comfort;
+  car::ComfortParams& c = s.reward.comfort;
   read_fields(*sec, c, kComfortFields);
   model_check(*sec, [&] { car::check_comfort_params(c); });
-  read_fields(*sec, s.learner, kReinforcerFields);
+  read_fields(*sec, s.reward, kReinforcerFields);
   sec->finish();
 }
 
@@ -498,21 +497,21 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
   const FollowingLearnerSpec& l = s.learner;
   const char* run = s.phases.run == PhaseSpec::Run::Train ? "train" : s.phases.run == PhaseSpec::Run::Test ? "test"
                                                                                                             : "all";
-  toml::table test_phase = fields_toml(s.phases, kTestPhaseFields);
-  write_fields(test_phase, s, kDangerFields);
-  toml::table phases{{"run", run}, {"train", fields_toml(s.trainer, kTrainPhaseFields)}, {"test", test_phase}};
+  toml::table phases{{"run", run},
+                     {"train", fields_toml(s.trainer, kTrainPhaseFields)},
+                     {"test", fields_toml(s.phases, kTestPhaseFields)}};
   if (!s.phases.policy_file.empty()) phases.insert("policy", s.phases.policy_file);
   toml::table simulation = fields_toml(s.phases, kSimulationFields);
   simulation.insert("dt_s", w.dt_s);
   toml::table learner{{"algorithm", "satisficing"},
                       {"alpha", l.params.alpha.constant_alpha},
                       {"seed", static_cast<std::int64_t>(l.seed)},
-                      {"headway_edges_s", list(s.sensors.headway_edges_s)},
-                      {"inverse_ttc_edges_per_s", list(s.sensors.inverse_ttc_edges_per_s)}};
+                      {"headway_edges_s", list(s.learner.sensors.headway_edges_s)},
+                      {"inverse_ttc_edges_per_s", list(s.learner.sensors.inverse_ttc_edges_per_s)}};
   write_fields(learner, l.params, kFollowingLearnerParamFields);
   write_fields(learner, l, kDecisionFields);
-  toml::table reward = fields_toml(s.comfort, kComfortFields);
-  write_fields(reward, l, kReinforcerFields);
+  toml::table reward = fields_toml(s.reward.comfort, kComfortFields);
+  write_fields(reward, s.reward, kReinforcerFields);
   toml::table render = fields_toml(s.render, kRenderFields);
   render.insert("camera", s.render.camera);
   toml::table out{

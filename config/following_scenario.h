@@ -65,6 +65,8 @@ struct PhaseSpec {
   double effort_margin_share = 0.1;
   double reversal_margin_per_s = 0.1;
   double reversal_margin_share = 0.1;
+  double danger_headway_s = 0.7;       // Section 5.2's "imminent danger" threshold (the test's metric, and
+                                       // the optional danger penalty's)
 };
 
 // The learner and how its decisions map onto the car (runner/following/training.h).
@@ -73,15 +75,22 @@ struct FollowingLearnerSpec {
   double train_hold_s = 0.66;          // minimum hold of a decision in training (Section 5.1)
   double test_hold_s = 0.25;           // ... in testing
   double max_hold_s = 3.0;             // a decision also ends here even if the state has not changed; 0 = never
-  double reward = 1.0;                 // reinforcer of a decision spent entirely comfortable (scaled by the share)
-  double collision_penalty = 1.0;      // a decision with a collision gets -collision_penalty
-  // Departures from Section 5.1, off by default (docs/results/paper-section5.md says why one
-  // would turn them on):
-  double danger_penalty = 0.0;         // > 0: a decision with time under danger_headway_s gets
-                                       // -danger_penalty x that share (the paper penalises collisions only)
+  // A departure from Section 5.1, off by default (docs/results/paper-section5.md says why one
+  // would turn it on):
   int min_tries_per_action = 0;        // training tries every action of a state this many times, in
                                        // random order, before exploring its strongly satisficing set
   std::uint64_t seed = 0;              // > 0: the learner's exploration seed, apart from the root seed
+  car::SensorParams sensors;           // its state: the bins of headway and inverse TTC (9 x 9)
+};
+
+// [reward]: when a decision is comfortable, and the reinforcers the learner gets.
+struct RewardSpec {
+  car::ComfortParams comfort;          // the comfort thresholds
+  double reward = 1.0;                 // reinforcer of a decision spent entirely comfortable (scaled by the share)
+  double collision_penalty = 1.0;      // a decision with a collision gets -collision_penalty
+  // A departure from Section 5.1, off by default (docs/results/paper-section5.md):
+  double danger_penalty = 0.0;         // > 0: a decision with time under phases.test's danger_headway_s gets
+                                       // -danger_penalty x that share (the paper penalises collisions only)
 };
 
 struct OutputSpec {
@@ -115,14 +124,12 @@ struct FollowingScenario {
   car::DistractionParams distraction;       // glance model; `enabled` is decided per phase
   TrainerSpec trainer;
   car::PedalParams pedal;
-  car::SensorParams sensors;           // the learner's bins
-  car::ComfortParams comfort;          // reward thresholds
-  FollowingLearnerSpec learner;
-  PhaseSpec phases;
+  FollowingLearnerSpec learner;        // with its state's bins
+  PhaseSpec phases;                    // with the test's danger threshold
+  RewardSpec reward;                   // comfort thresholds and reinforcers
   OutputSpec output;
   RenderSpec render;
   Expectations expectations;           // checked by `satsim check` (config/expectations.h), not by `satsim run`
-  double danger_headway_s = 0.7;       // Section 5.2's "imminent danger" threshold
 };
 
 // Reads and checks a car-following scenario from a parsed document. `base_dir`

@@ -159,7 +159,7 @@ class PedalEnvCore {
     opt.width_px = s_.render.width;
     opt.height_px = s_.render.height;
     opt.camera = render::camera_kind(s_.render.camera).value();  // the loader checked the name
-    opt.danger_headway_s = s_.danger_headway_s;
+    opt.danger_headway_s = s_.phases.danger_headway_s;
     car::StepRecord rec = env_->sim().last_record();
     if (episode_steps_ == 0) {  // the episode's scene before its first step
       const car::WorldParams& w = model_.scene.world;

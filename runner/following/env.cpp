@@ -14,14 +14,14 @@ car::PedalEnvModel scenario_model(const config::FollowingScenario& s, bool distr
   p.ego_vehicle = s.ego_vehicle;
   p.lead_controller = s.lead.controller;
   p.pedal = s.pedal;
-  p.sensors = s.sensors;
-  p.comfort = s.comfort;
+  p.sensors = s.learner.sensors;
+  p.comfort = s.reward.comfort;
   p.distraction = s.distraction;
   p.distraction.enabled = distracted;
   p.distraction.eyes_off.median_s = eye_off_median_s;
   m.lead = s.lead;
   m.hold.max_s = s.learner.max_hold_s;
-  m.reward = {s.learner.reward, s.learner.collision_penalty, s.learner.danger_penalty, s.danger_headway_s};
+  m.reward = {s.reward.reward, s.reward.collision_penalty, s.reward.danger_penalty, s.phases.danger_headway_s};
   return m;
 }
 

@@ -2,7 +2,8 @@
 // The scenario's pedal environments (sim/car/pedal_env.h): the model and the seeds of the
 // training segment and of a test subject's two segments. Each model is copied from the
 // scenario's own structs once per segment, unchanged (the haptic forces are s.pedal, the
-// holds s.learner, the reward s.learner and s.danger_headway_s); the env's episodes share it.
+// holds s.learner, the sensors s.learner.sensors, the reward s.reward and
+// s.phases.danger_headway_s); the env's episodes share it.
 //
 // Seeds (Sections 5.1-5.2, unchanged since the first runs):
 // - training: driver noise and glances from derive_named_seed(trainer seed, "train"), the

@@ -43,7 +43,7 @@ render::LineChart training_curve_chart(const config::FollowingScenario& s, const
   c.y_min = 0.0;
   c.y_max = 1.05;
   render::ChartSeries reward{"comfort reward earned", render::series_color(2), {}, {}, {}, {}, true};
-  render::ChartSeries danger{"headway < " + report_number(s.danger_headway_s) + " s (penalty)",
+  render::ChartSeries danger{"headway < " + report_number(s.phases.danger_headway_s) + " s (penalty)",
                              render::series_color(1), {}, {}, {}, {}, true};
   render::ChartSeries force{"haptic force on", render::series_color(0), {}, {}, {}, {}, true};
   std::size_t i = 0;
@@ -53,7 +53,7 @@ render::LineChart training_curve_chart(const config::FollowingScenario& s, const
     for (; i < log.size() && std::floor(log[i].time_s / kTrainingWindow_s) == window; ++i) {
       n += 1;
       rewarded += log[i].reward > 0.0 ? 1 : 0;
-      in_danger += log[i].headway_s < s.danger_headway_s ? 1 : 0;
+      in_danger += log[i].headway_s < s.phases.danger_headway_s ? 1 : 0;
       forced += log[i].action != 0 ? 1 : 0;
       if (log[i].collision != 0 && (i == 0 || log[i - 1].collision == 0))
         c.marks.push_back({log[i].time_s / 60.0, render::series_color(3), ""});
@@ -75,8 +75,8 @@ render::PolicyMap policy_map(const config::FollowingScenario& s, const Following
             std::to_string(force_states) + " of 81 states";
   m.row_axis = "time headway (s)";
   m.col_axis = "inverse time-to-contact (1/s), closing to the right";
-  m.row_edges.assign(s.sensors.headway_edges_s.begin(), s.sensors.headway_edges_s.end());
-  m.col_edges.assign(s.sensors.inverse_ttc_edges_per_s.begin(), s.sensors.inverse_ttc_edges_per_s.end());
+  m.row_edges.assign(s.learner.sensors.headway_edges_s.begin(), s.learner.sensors.headway_edges_s.end());
+  m.col_edges.assign(s.learner.sensors.inverse_ttc_edges_per_s.begin(), s.learner.sensors.inverse_ttc_edges_per_s.end());
   const std::size_t actions = r.tables.num_actions();
   for (std::size_t a = 0; a < actions; ++a) m.action_names.push_back(action_name(s, a));
   m.action.assign(r.policy.actions().begin(), r.policy.actions().end());
@@ -96,7 +96,7 @@ render::PolicyMap policy_map(const config::FollowingScenario& s, const Following
 
 render::LineChart danger_time_chart(const config::FollowingScenario& s, const FollowingResult& r) {
   render::LineChart c;
-  c.title = "Time in imminent danger (headway < " + report_number(s.danger_headway_s) + " s) per test subject";
+  c.title = "Time in imminent danger (headway < " + report_number(s.phases.danger_headway_s) + " s) per test subject";
   c.x_label = "subject (population member)";
   c.y_label = "danger time per segment (s)";
   c.note = "Each segment " + report_number(s.phases.test_duration_s) +

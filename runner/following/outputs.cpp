@@ -108,7 +108,7 @@ std::string following_summary_json(const config::FollowingScenario& s, const Fol
   const bool tested = !r.subjects.empty();
   const double df_h = haptic.mean(haptic.danger), df_p = passive.mean(passive.danger);
   j["subjects"] = r.subjects.size();
-  j["danger_headway_s"] = s.danger_headway_s;
+  j["danger_headway_s"] = s.phases.danger_headway_s;
   j["danger_fraction_haptic"] = df_h;
   j["danger_fraction_passive"] = df_p;
   j["danger_reduction"] = tested && df_p > 0.0 ? Json(1.0 - df_h / df_p) : Json();
@@ -193,8 +193,8 @@ std::string policy_csv(const config::FollowingScenario& s, const FollowingResult
     const std::uint64_t visits = r.training ? r.training->visits[st] : 0;
     const int len = std::snprintf(
         row, sizeof row, "%u,%d,%s,%d,%s,%d,%.9g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%llu\n", st, hb,
-        bin_range(s.sensors.headway_edges_s, hb, 2).c_str(), ib,
-        bin_range(s.sensors.inverse_ttc_edges_per_s, ib, 2).c_str(), a,
+        bin_range(s.learner.sensors.headway_edges_s, hb, 2).c_str(), ib,
+        bin_range(s.learner.sensors.inverse_ttc_edges_per_s, ib, 2).c_str(), a,
         s.pedal.haptic_forces_N[static_cast<std::size_t>(a)], muA[0], n > 1 ? muA[1] : 0.0, n > 2 ? muA[2] : 0.0,
         muR[0], n > 1 ? muR[1] : 0.0, n > 2 ? muR[2] : 0.0, static_cast<unsigned long long>(visits));
     out.append(row, static_cast<std::size_t>(len));
@@ -211,7 +211,7 @@ std::string policy_txt(const config::FollowingScenario& s, const FollowingResult
   ss << "\n";
   for (int hb = 0; hb < car::kBinsPerAxis; ++hb) {
     char label[32];
-    std::snprintf(label, sizeof label, "%-12s %d ", bin_range(s.sensors.headway_edges_s, hb, 1).c_str(), hb);
+    std::snprintf(label, sizeof label, "%-12s %d ", bin_range(s.learner.sensors.headway_edges_s, hb, 1).c_str(), hb);
     ss << label;
     for (int ib = 0; ib < car::kBinsPerAxis; ++ib) {
       const auto st = static_cast<std::size_t>(hb * car::kBinsPerAxis + ib);
@@ -224,7 +224,7 @@ std::string policy_txt(const config::FollowingScenario& s, const FollowingResult
   }
   ss << "\niTTC bins (1/s): ";
   for (int ib = 0; ib < car::kBinsPerAxis; ++ib)
-    ss << ib << " " << bin_range(s.sensors.inverse_ttc_edges_per_s, ib, 2) << (ib < 8 ? ";  " : "\n");
+    ss << ib << " " << bin_range(s.learner.sensors.inverse_ttc_edges_per_s, ib, 2) << (ib < 8 ? ";  " : "\n");
   return ss.str();
 }
 
@@ -237,7 +237,7 @@ void add_segment_pictures(OutputSet& out, const config::FollowingScenario& s, co
   options.scene.width_px = s.render.width;
   options.scene.height_px = s.render.height;
   options.scene.camera = render::camera_kind(s.render.camera).value();  // the loader checked the name
-  options.scene.danger_headway_s = s.danger_headway_s;
+  options.scene.danger_headway_s = s.phases.danger_headway_s;
   options.snapshot_every_s = s.render.every_s;
   options.min_event_gap_s = std::max(1.0, s.render.every_s / 2);  // a busy policy would otherwise snap every second
   options.segment_s = s.phases.test_duration_s + 1.0;  // one filmstrip a segment

@@ -47,7 +47,7 @@ std::string following_report_md(const config::FollowingScenario& s, const Follow
       ch += sr.haptic.collisions;
       cp += sr.passive.collisions;
     }
-    md += "- Time in imminent danger (headway < " + report_number(s.danger_headway_s) +
+    md += "- Time in imminent danger (headway < " + report_number(s.phases.danger_headway_s) +
           " s) per segment, mean across subjects: haptic " + with_interval(summarize(h), " s") + ", passive " +
           with_interval(summarize(p), " s") + "; paired difference haptic − passive " +
           with_interval(summarize(d), " s") + " (Student t).\n";

@@ -46,7 +46,7 @@ std::string run_following_scenario(const config::FollowingScenario& s, const Run
     std::snprintf(line, sizeof line,
                   "imminent danger (headway < %.2g s): haptic %.4f, passive %.4f, reduction %.1f %% "
                   "(Wilcoxon p = %.3g), %d of %zu subjects better\n",
-                  s.danger_headway_s, h, p, p > 0 ? 100.0 * (1.0 - h / p) : 0.0, r.wilcoxon.p_two_sided, better,
+                  s.phases.danger_headway_s, h, p, p > 0 ? 100.0 * (1.0 - h / p) : 0.0, r.wilcoxon.p_two_sided, better,
                   r.subjects.size());
     text += line;
   }

@@ -157,9 +157,8 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   expect_rows(rows, "learner", s.learner, kDecisionFields);
   expect_rows(rows, "phases.train", s.trainer, kTrainPhaseFields);
   expect_rows(rows, "phases.test", s.phases, kTestPhaseFields);
-  expect_rows(rows, "phases.test", s, kDangerFields);
-  expect_rows(rows, "reward", s.comfort, kComfortFields);
-  expect_rows(rows, "reward", s.learner, kReinforcerFields);
+  expect_rows(rows, "reward", s.reward.comfort, kComfortFields);
+  expect_rows(rows, "reward", s.reward, kReinforcerFields);
   expect_rows(rows, "output", s.output, kFollowingOutputFields);
   expect_rows(rows, "render", s.render, kRenderFields);
   const GridScenario g = std::get<GridScenario>(

@@ -35,7 +35,7 @@ TEST(FollowingScenario, DefaultsAreSection5s) {
   EXPECT_EQ(s.phases.subjects, 12);
   EXPECT_TRUE(s.phases.subjects_distracted);
   EXPECT_TRUE(s.phases.common_seeds);
-  EXPECT_EQ(s.danger_headway_s, 0.7);
+  EXPECT_EQ(s.phases.danger_headway_s, 0.7);
   EXPECT_EQ(s.world.dt_s, 1.0 / 120.0);
   EXPECT_EQ(s.world.on_collision, car::CollisionResponse::ResetGap);
   EXPECT_EQ(s.pedal.haptic_forces_N, (std::array<double, 3>{0.0, 10.0, 25.0}));
@@ -120,7 +120,7 @@ TEST(FollowingScenario, OverridesAreValidatedLikeTheFile) {
 TEST(FollowingScenario, Section5DeparturesAreOffByDefaultAndRoundTrip) {
   const FollowingScenario d = load_text(kMode);
   EXPECT_EQ(d.trainer.time_headway_s, 0.0);  // the trainer's own draw
-  EXPECT_EQ(d.learner.danger_penalty, 0.0);  // collisions only (Section 5.1)
+  EXPECT_EQ(d.reward.danger_penalty, 0.0);  // collisions only (Section 5.1)
   EXPECT_EQ(d.learner.min_tries_per_action, 0);  // the strongly satisficing set from the first try
   EXPECT_EQ(d.learner.seed, 0u);                  // derived from the root seed
   const std::string text = kMode +
@@ -128,7 +128,7 @@ TEST(FollowingScenario, Section5DeparturesAreOffByDefaultAndRoundTrip) {
                            "[learner]\nmin_tries_per_action = 3\nseed = 7\n";
   const FollowingScenario s = load_text(text);
   EXPECT_EQ(s.trainer.time_headway_s, 0.8);
-  EXPECT_EQ(s.learner.danger_penalty, 0.5);
+  EXPECT_EQ(s.reward.danger_penalty, 0.5);
   EXPECT_EQ(s.learner.min_tries_per_action, 3);
   EXPECT_EQ(s.learner.seed, 7u);
   const std::string effective = effective_scenario_toml(ScenarioSpec{s});

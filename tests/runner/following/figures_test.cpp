@@ -44,7 +44,7 @@ TEST_F(FollowingFigures, TrainingCurveHasAPointPerWindowOfShares) {
 TEST_F(FollowingFigures, PolicyMapShowsTheTestPolicyAndVisits) {
   const render::PolicyMap m = policy_map(scenario(), result());
   EXPECT_EQ(m.row_edges.size(), 8u);
-  EXPECT_EQ(m.col_edges.front(), scenario().sensors.inverse_ttc_edges_per_s.front());
+  EXPECT_EQ(m.col_edges.front(), scenario().learner.sensors.inverse_ttc_edges_per_s.front());
   EXPECT_EQ(m.action, std::vector<int>(result().policy.actions().begin(), result().policy.actions().end()));
   ASSERT_EQ(m.visited.size(), 81u);
   for (std::size_t i = 0; i < 81; ++i) EXPECT_EQ(m.visited[i], result().training->visits[i] > 0);

@@ -33,7 +33,7 @@ TEST(TableGuard, PedalLearnerOverflowNamesTheDecisionAndTime) {
   // rewarded decision bootstraps from such a state. Pinned from the run (deterministic for
   // the seed).
   auto s = following("[simulation]\ntrain_duration_s = 120\n[learner]\ngamma = 1\n");
-  s.learner.reward = 1.7e308;
+  s.reward.reward = 1.7e308;
   const auto population = following_population(s);
   try {
     (void)train_pedal(s, population[0]);
