@@ -13,8 +13,8 @@ namespace satsim::config {
 
 // [simulation]; dt_s (or physics_hz) is read beside it.
 inline constexpr std::array kSimulationFields{
-    number("train_duration_s", &PhaseSpec::train_duration_s, above(0.0), "s"),
-    number("test_duration_s", &PhaseSpec::test_duration_s, above(0.0), "s"),
+    number("train_duration_s", &SimulationSpec::train_duration_s, above(0.0), "s"),
+    number("test_duration_s", &SimulationSpec::test_duration_s, above(0.0), "s"),
 };
 
 // [road]; on_collision is a choice, read beside it.
@@ -169,8 +169,8 @@ inline constexpr std::array kDecisionFields{
 
 // [phases.train].
 inline constexpr std::array kTrainPhaseFields{
-    flag("distracted", &TrainerSpec::distracted),
-    number("time_headway_s", &TrainerSpec::time_headway_s, closed(0.0, 5.0), "s"),
+    flag("distracted", &TrainPhaseSpec::distracted),
+    number("time_headway_s", &TrainPhaseSpec::time_headway_s, closed(0.0, 5.0), "s"),
 };
 
 // [phases.test]

@@ -65,7 +65,7 @@ void read_simulation(Section& root, FollowingScenario& s) {
     s.world.dt_s = 1.0 / static_cast<double>(sec->integer("physics_hz", 120, 20, 10000));
   else
     s.world.dt_s = sec->number("dt_s", s.world.dt_s, open_closed(0.0, 0.05));
-  read_fields(*sec, s.phases, kSimulationFields);
+  read_fields(*sec, s.simulation, kSimulationFields);
   sec->finish();
 }
 
@@ -218,7 +218,7 @@ void read_speed_schedule(Section& sec, car::ScriptedDriverParams& p) {
 }
 
 void read_scripted(Section& sec, FollowingScenario& s, const std::filesystem::path& base_dir) {
-  car::ScriptedDriverParams& p = s.trainer.scripted;
+  car::ScriptedDriverParams& p = s.drivers.scripted;
   p.kind = car::ScriptedDriverParams::Kind::PedalTrace;
   if (sec.has("trace_file") && sec.has("time_s")) sec.fail("time_s", "give trace_file or time_s, not both");
   if (sec.has("speed_mps")) {
@@ -252,23 +252,23 @@ void read_drivers(Section& root, FollowingScenario& s, const std::filesystem::pa
   auto sec = root.section("drivers");
   if (!sec) return;
   const std::string trainer = sec->choice("trainer", "synthetic", {"synthetic", "scripted"});
-  s.trainer.kind = trainer == "scripted" ? TrainerSpec::Kind::Scripted : TrainerSpec::Kind::Synthetic;
+  s.drivers.trainer = trainer == "scripted" ? DriversSpec::Trainer::Scripted : DriversSpec::Trainer::Synthetic;
   if (auto syn = sec->section("synthetic")) {
-    car::SyntheticDriverParams& d = s.driver_base;
+    car::SyntheticDriverParams& d = s.drivers.synthetic;
     read_fields(*syn, d.idm, kIdmFields);
     read_fields(*syn, d, kSyntheticDriverFields);
     model_check(*syn, [&] { car::check_synthetic_driver_params(d); });
     syn->finish();
   }
-  if (auto pop = sec->section("population")) read_population(*pop, s.population);
+  if (auto pop = sec->section("population")) read_population(*pop, s.drivers.population);
   if (auto dis = sec->section("distraction")) {
-    read_lognormal(*dis, "eyes_off", s.distraction.eyes_off, false);
-    read_lognormal(*dis, "eyes_on", s.distraction.eyes_on, true);
-    read_fields(*dis, s.distraction.alert, kHapticAlertFields);
+    read_lognormal(*dis, "eyes_off", s.drivers.distraction.eyes_off, false);
+    read_lognormal(*dis, "eyes_on", s.drivers.distraction.eyes_on, true);
+    read_fields(*dis, s.drivers.distraction.alert, kHapticAlertFields);
     dis->finish();
   }
   auto scripted = sec->section("scripted");
-  if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
+  if (s.drivers.trainer == DriversSpec::Trainer::Scripted) {
     if (!scripted) sec->fail("trainer", "\"scripted\" needs a [drivers.scripted] table with the pedal trace");
     read_scripted(*scripted, s, base_dir);
   } else if (scripted) {
@@ -327,8 +327,8 @@ void read_phases(Section& root, FollowingScenario& s, const std::filesystem::pat
   if (p.run == PhaseSpec::Run::Train && !p.policy_file.empty())
     sec->fail("policy", "a policy file is tested, not trained: use run = \"test\" or \"all\"");
   if (auto t = sec->section("train")) {
-    read_fields(*t, s.trainer, kTrainPhaseFields);
-    if (s.trainer.time_headway_s > 0.0 && s.trainer.kind != TrainerSpec::Kind::Synthetic)
+    read_fields(*t, s.phases.train, kTrainPhaseFields);
+    if (s.phases.train.time_headway_s > 0.0 && s.drivers.trainer != DriversSpec::Trainer::Synthetic)
       t->fail("time_headway_s", "only a synthetic trainer has a time headway (drivers.trainer = \"synthetic\")");
     t->finish();
   }
@@ -420,22 +420,22 @@ toml::table lead_toml(const LeadSpec& l) {
 }
 
 toml::table drivers_toml(const FollowingScenario& s) {
-  const car::PopulationParams& p = s.population;
-  const car::DistractionParams& d = s.distraction;
-  toml::table synthetic = fields_toml(s.driver_base, kSyntheticDriverFields);
-  write_fields(synthetic, s.driver_base.idm, kIdmFields);
+  const car::PopulationParams& p = s.drivers.population;
+  const car::DistractionParams& d = s.drivers.distraction;
+  toml::table synthetic = fields_toml(s.drivers.synthetic, kSyntheticDriverFields);
+  write_fields(synthetic, s.drivers.synthetic.idm, kIdmFields);
   toml::table population;
   for (const DrawField& f : kPopulationDrawFields) population.insert(f.key, pair(p.*f.member));
   write_fields(population, p, kPopulationShareFields);
   toml::table distraction = fields_toml(d.alert, kHapticAlertFields);
   write_lognormal(distraction, "eyes_off", d.eyes_off, false);
   write_lognormal(distraction, "eyes_on", d.eyes_on, true);
-  toml::table t{{"trainer", s.trainer.kind == TrainerSpec::Kind::Scripted ? "scripted" : "synthetic"},
+  toml::table t{{"trainer", s.drivers.trainer == DriversSpec::Trainer::Scripted ? "scripted" : "synthetic"},
                 {"synthetic", std::move(synthetic)},
                 {"population", std::move(population)},
                 {"distraction", std::move(distraction)}};
-  if (s.trainer.kind == TrainerSpec::Kind::Scripted) {
-    const car::ScriptedDriverParams& sp = s.trainer.scripted;
+  if (s.drivers.trainer == DriversSpec::Trainer::Scripted) {
+    const car::ScriptedDriverParams& sp = s.drivers.scripted;
     toml::table sc = fields_toml(sp, kScriptedDriverFields);
     write_fields(sc, sp.tracking_foot, kTrackingFootFields);
     std::vector<double> time, pedal, brake, speed;
@@ -466,7 +466,7 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
   FollowingScenario s;
   s.learner.params.alpha.kind = learner::AlphaSchedule::Kind::Constant;  // Section 5.1: alpha = 0.1, not decayed
   s.world.on_collision = car::CollisionResponse::ResetGap;               // an episode goes on after a crash
-  s.distraction.enabled = true;
+  s.drivers.distraction.enabled = true;
   Section root = root_section(doc);
   (void)root.choice("mode", "car_following", {"car_following"});
   s.name = root.text("name", "");
@@ -483,7 +483,7 @@ FollowingScenario read_following_scenario(const Document& doc, const std::filesy
   read_output(root, s);
   read_render(root, s);
   s.expectations = read_expectations(doc, root);
-  const double longest_s = std::max(s.phases.train_duration_s, s.phases.test_duration_s);
+  const double longest_s = std::max(s.simulation.train_duration_s, s.simulation.test_duration_s);
   if (s.lead.kind == LeadSpec::Kind::RandomBraking && s.lead.random_braking.horizon_s < longest_s)
     root.fail("lead", "random_braking.horizon_s (" + significant_number(s.lead.random_braking.horizon_s, 12) +
                           " s) must cover the longest segment (" + significant_number(longest_s, 12) + " s)");
@@ -498,10 +498,10 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
   const char* run = s.phases.run == PhaseSpec::Run::Train ? "train" : s.phases.run == PhaseSpec::Run::Test ? "test"
                                                                                                             : "all";
   toml::table phases{{"run", run},
-                     {"train", fields_toml(s.trainer, kTrainPhaseFields)},
+                     {"train", fields_toml(s.phases.train, kTrainPhaseFields)},
                      {"test", fields_toml(s.phases, kTestPhaseFields)}};
   if (!s.phases.policy_file.empty()) phases.insert("policy", s.phases.policy_file);
-  toml::table simulation = fields_toml(s.phases, kSimulationFields);
+  toml::table simulation = fields_toml(s.simulation, kSimulationFields);
   simulation.insert("dt_s", w.dt_s);
   toml::table learner{{"algorithm", "satisficing"},
                       {"alpha", l.params.alpha.constant_alpha},

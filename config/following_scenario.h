@@ -39,20 +39,34 @@ struct LeadSpec : car::LeadProfileSpec {
   car::LeadControllerParams controller;
 };
 
-// Who trains: a synthetic driver (population member 0) or a scripted pedal trace.
-struct TrainerSpec {
-  enum class Kind { Synthetic, Scripted };
-  Kind kind = Kind::Synthetic;
-  car::ScriptedDriverParams scripted;  // Kind::Scripted: the trace, inline
+// [simulation]: how long each phase lasts (its step, dt_s, is the world's: car::WorldParams).
+struct SimulationSpec {
+  double train_duration_s = 900.0;     // Section 5.1: fifteen minutes
+  double test_duration_s = 600.0;      // Section 5.2: two 10-minute segments per subject
+};
+
+// [drivers]: who trains (a synthetic driver, population member 0, or a scripted pedal
+// trace) and who is tested (the population's other members).
+struct DriversSpec {
+  enum class Trainer { Synthetic, Scripted };
+  Trainer trainer = Trainer::Synthetic;
+  car::SyntheticDriverParams synthetic;  // [drivers.synthetic]: the base; population draws override its drawn fields
+  car::PopulationParams population;      // count is set to subjects + 1 when run
+  car::DistractionParams distraction;    // glance model; `enabled` is decided per phase
+  car::ScriptedDriverParams scripted;    // Trainer::Scripted: the trace, inline
+};
+
+// [phases.train]
+struct TrainPhaseSpec {
   bool distracted = false;             // the trainer does the secondary task while training
   double time_headway_s = 0.0;         // > 0: the synthetic trainer's desired time headway instead of its draw
 };
 
+// [phases] and its [phases.test] settings.
 struct PhaseSpec {
   enum class Run { All, Train, Test };
   Run run = Run::All;
-  double train_duration_s = 900.0;     // Section 5.1: fifteen minutes
-  double test_duration_s = 600.0;      // Section 5.2: two 10-minute segments per subject
+  TrainPhaseSpec train;
   int subjects = 12;                   // Section 5.2: twelve test subjects
   bool subjects_distracted = true;     // the secondary (math) task during testing
   bool common_seeds = true;            // both segments of a subject see the same lead and noise draws
@@ -115,14 +129,12 @@ struct RenderSpec {
 struct FollowingScenario {
   std::string name;
   std::uint64_t seed = 1;
-  car::WorldParams world;              // dt_s (simulation) and the road keys
+  SimulationSpec simulation;           // the phases' durations
+  car::WorldParams world;              // dt_s ([simulation]) and the [road] keys
   car::VehicleParams lead_vehicle;
   car::VehicleParams ego_vehicle;
   LeadSpec lead;
-  car::SyntheticDriverParams driver_base;   // population draws override its drawn fields
-  car::PopulationParams population;         // count is set to subjects + 1 when run
-  car::DistractionParams distraction;       // glance model; `enabled` is decided per phase
-  TrainerSpec trainer;
+  DriversSpec drivers;
   car::PedalParams pedal;
   FollowingLearnerSpec learner;        // with its state's bins
   PhaseSpec phases;                    // with the test's danger threshold

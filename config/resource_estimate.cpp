@@ -99,13 +99,13 @@ FollowingEstimate estimate_following(const FollowingScenario& s) {
   const bool trains = s.phases.run != PhaseSpec::Run::Test && s.phases.policy_file.empty();
   const bool tests = s.phases.run != PhaseSpec::Run::Train;
   // Steps as the runner counts them: llround(duration / dt_s) (sim/car/pedal_env.cpp).
-  if (trains) e.train_steps = std::round(s.phases.train_duration_s / dt);
-  if (tests) e.test_steps = 2.0 * s.phases.subjects * std::round(s.phases.test_duration_s / dt);
+  if (trains) e.train_steps = std::round(s.simulation.train_duration_s / dt);
+  if (tests) e.test_steps = 2.0 * s.phases.subjects * std::round(s.simulation.test_duration_s / dt);
   // Rows every log_every_steps steps (runner/following/recorder.h), the header and one spare.
   const double every = s.output.log_rate_hz <= 0 ? 1 : std::max(1.0, std::round(1.0 / (s.output.log_rate_hz * dt)));
   if (trains) e.log_rows += std::floor(e.train_steps / every) + 2;
   if (tests && s.output.segment_logs)
-    e.log_rows += 2.0 * s.phases.subjects * (std::floor(std::round(s.phases.test_duration_s / dt) / every) + 2);
+    e.log_rows += 2.0 * s.phases.subjects * (std::floor(std::round(s.simulation.test_duration_s / dt) / every) + 2);
   e.memory = e.log_rows * 200 * 2;
   if (s.lead.kind == LeadSpec::Kind::RandomBraking) {
     const car::RandomBrakingParams& p = s.lead.random_braking;
@@ -177,7 +177,7 @@ void check_following_resources(const FollowingScenario& s, Section& root) {
                     "a snapshot of " + std::to_string(r.width) + " x " + std::to_string(r.height) +
                         " px is out of proportion: the height must be within width / 20 .. 3 x width");
     const double snapshots =
-        2.0 * std::min(r.subjects, s.phases.subjects) * (std::floor(s.phases.test_duration_s / r.every_s) + 1);
+        2.0 * std::min(r.subjects, s.phases.subjects) * (std::floor(s.simulation.test_duration_s / r.every_s) + 1);
     if (snapshots > kMaxRenderedSnapshots)
       fail_at_first(root, {{"render", "every_s"}, {"simulation", "test_duration_s"}, {"render", "subjects"}},
                     "a snapshot every " + significant_number(r.every_s, 6) + " s is about " + count_text(snapshots) +

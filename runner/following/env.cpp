@@ -16,7 +16,7 @@ car::PedalEnvModel scenario_model(const config::FollowingScenario& s, bool distr
   p.pedal = s.pedal;
   p.sensors = s.learner.sensors;
   p.comfort = s.reward.comfort;
-  p.distraction = s.distraction;
+  p.distraction = s.drivers.distraction;
   p.distraction.enabled = distracted;
   p.distraction.eyes_off.median_s = eye_off_median_s;
   m.lead = s.lead;
@@ -28,12 +28,12 @@ car::PedalEnvModel scenario_model(const config::FollowingScenario& s, bool distr
 }  // namespace
 
 car::PedalEnvModel training_env_model(const config::FollowingScenario& s, const car::DriverProfile& trainer) {
-  car::PedalEnvModel m = scenario_model(s, s.trainer.distracted, trainer.distraction.eyes_off.median_s);
-  if (s.trainer.kind == config::TrainerSpec::Kind::Scripted)
-    m.driver = s.trainer.scripted;
+  car::PedalEnvModel m = scenario_model(s, s.phases.train.distracted, trainer.distraction.eyes_off.median_s);
+  if (s.drivers.trainer == config::DriversSpec::Trainer::Scripted)
+    m.driver = s.drivers.scripted;
   else
     m.driver = trainer.driver;
-  m.duration_s = s.phases.train_duration_s;
+  m.duration_s = s.simulation.train_duration_s;
   m.hold.min_s = s.learner.train_hold_s;
   m.label = "training";
   return m;
@@ -47,7 +47,7 @@ car::PedalEnvModel test_env_model(const config::FollowingScenario& s, const car:
                                   std::string label) {
   car::PedalEnvModel m = scenario_model(s, s.phases.subjects_distracted, subject.distraction.eyes_off.median_s);
   m.driver = subject.driver;
-  m.duration_s = s.phases.test_duration_s;
+  m.duration_s = s.simulation.test_duration_s;
   m.hold.min_s = s.learner.test_hold_s;
   m.label = std::move(label);
   return m;

@@ -37,11 +37,11 @@ SubjectResult run_subject(const config::FollowingScenario& s, const car::DriverP
 }
 
 std::vector<car::DriverProfile> following_population(const config::FollowingScenario& s) {
-  car::PopulationParams p = s.population;
+  car::PopulationParams p = s.drivers.population;
   p.count = s.phases.subjects + 1;
-  std::vector<car::DriverProfile> drivers = car::draw_population(p, s.seed, s.driver_base, s.distraction);
+  std::vector<car::DriverProfile> drivers = car::draw_population(p, s.seed, s.drivers.synthetic, s.drivers.distraction);
   // The override replaces member 0's draw after all draws, so the subjects stay the same.
-  if (s.trainer.time_headway_s > 0.0) drivers[0].driver.idm.time_headway_s = s.trainer.time_headway_s;
+  if (s.phases.train.time_headway_s > 0.0) drivers[0].driver.idm.time_headway_s = s.phases.train.time_headway_s;
   return drivers;
 }
 

@@ -99,7 +99,7 @@ render::LineChart danger_time_chart(const config::FollowingScenario& s, const Fo
   c.title = "Time in imminent danger (headway < " + report_number(s.phases.danger_headway_s) + " s) per test subject";
   c.x_label = "subject (population member)";
   c.y_label = "danger time per segment (s)";
-  c.note = "Each segment " + report_number(s.phases.test_duration_s) +
+  c.note = "Each segment " + report_number(s.simulation.test_duration_s) +
            " s. Subjects: one segment each, no interval; mean: bars are the 95 % interval (Student t across " +
            std::to_string(r.subjects.size()) + " subjects).";
   render::ChartSeries haptic{"haptic pedal", render::series_color(0), {}, {}, {}, {}, false};

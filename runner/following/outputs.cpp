@@ -240,7 +240,7 @@ void add_segment_pictures(OutputSet& out, const config::FollowingScenario& s, co
   options.scene.danger_headway_s = s.phases.danger_headway_s;
   options.snapshot_every_s = s.render.every_s;
   options.min_event_gap_s = std::max(1.0, s.render.every_s / 2);  // a busy policy would otherwise snap every second
-  options.segment_s = s.phases.test_duration_s + 1.0;  // one filmstrip a segment
+  options.segment_s = s.simulation.test_duration_s + 1.0;  // one filmstrip a segment
   int drawn = 0;
   for (const SubjectResult& sr : r.subjects) {
     if (drawn++ >= s.render.subjects) break;

@@ -25,7 +25,7 @@ std::string following_report_md(const config::FollowingScenario& s, const Follow
     md += "a policy read from a file";
   if (!r.subjects.empty())
     md += ", then tested on " + std::to_string(r.subjects.size()) + " subjects, each driving a " +
-          report_number(s.phases.test_duration_s) + " s haptic and a passive segment";
+          report_number(s.simulation.test_duration_s) + " s haptic and a passive segment";
   md += ". The effective scenario is `scenario.toml`; every number below is in `summary.json`.\n\n## Results\n\n";
   if (r.training) {
     const TrainingResult& t = *r.training;

@@ -57,7 +57,7 @@ struct TrainingResult {
 std::uint64_t following_learner_seed(const config::FollowingScenario& s);
 
 // Trains a satisficing learner on `trainer` (synthetic: population member 0; ignored for a
-// scripted trainer) for s.phases.train_duration_s.
+// scripted trainer) for s.simulation.train_duration_s.
 TrainingResult train_pedal(const config::FollowingScenario& s, const car::DriverProfile& trainer);
 
 }  // namespace satsim::runner

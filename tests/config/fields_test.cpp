@@ -139,23 +139,23 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   const std::vector<Row> grid_rows = key_rows(text.substr(grid_at, following_at - grid_at));
   const FollowingScenario s = std::get<FollowingScenario>(
       load_scenario_text("mode = \"car_following\"\n", "f.toml", SATSIM_SOURCE_DIR "/scenarios", {}).spec);
-  expect_rows(rows, "simulation", s.phases, kSimulationFields);
+  expect_rows(rows, "simulation", s.simulation, kSimulationFields);
   expect_rows(rows, "road", s.world, kRoadFields);
   expect_rows(rows, "lead", static_cast<const car::LeadProfileSpec&>(s.lead), kLeadFields);
   expect_rows(rows, "lead.random_braking", s.lead.random_braking, kRandomBrakingFields);
   expect_rows(rows, "lead.sinusoid", s.lead.sinusoid, kSinusoidFields);
   expect_rows(rows, "lead.stop_and_go", s.lead.stop_and_go, kStopAndGoFields);
   expect_rows(rows, "lead.controller", s.lead.controller, kLeadControllerFields);
-  expect_rows(rows, "drivers.synthetic", s.driver_base.idm, kIdmFields);
-  expect_rows(rows, "drivers.synthetic", s.driver_base, kSyntheticDriverFields);
-  expect_rows(rows, "drivers.population", s.population, kPopulationShareFields);
-  expect_rows(rows, "drivers.distraction", s.distraction.alert, kHapticAlertFields);
-  expect_rows(rows, "drivers.scripted", s.trainer.scripted, kScriptedDriverFields);
-  expect_rows(rows, "drivers.scripted", s.trainer.scripted.tracking_foot, kTrackingFootFields);
+  expect_rows(rows, "drivers.synthetic", s.drivers.synthetic.idm, kIdmFields);
+  expect_rows(rows, "drivers.synthetic", s.drivers.synthetic, kSyntheticDriverFields);
+  expect_rows(rows, "drivers.population", s.drivers.population, kPopulationShareFields);
+  expect_rows(rows, "drivers.distraction", s.drivers.distraction.alert, kHapticAlertFields);
+  expect_rows(rows, "drivers.scripted", s.drivers.scripted, kScriptedDriverFields);
+  expect_rows(rows, "drivers.scripted", s.drivers.scripted.tracking_foot, kTrackingFootFields);
   expect_rows(rows, "pedal", s.pedal, kPedalFields);
   expect_rows(rows, "learner", s.learner.params, kFollowingLearnerParamFields);
   expect_rows(rows, "learner", s.learner, kDecisionFields);
-  expect_rows(rows, "phases.train", s.trainer, kTrainPhaseFields);
+  expect_rows(rows, "phases.train", s.phases.train, kTrainPhaseFields);
   expect_rows(rows, "phases.test", s.phases, kTestPhaseFields);
   expect_rows(rows, "reward", s.reward.comfort, kComfortFields);
   expect_rows(rows, "reward", s.reward, kReinforcerFields);
@@ -177,7 +177,7 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
     if (!r.keys.empty() && r.keys[0] == "drivers.population.*") draws = &r;
   ASSERT_NE(draws, nullptr);
   for (const DrawField& f : kPopulationDrawFields) {
-    const car::UniformRange d = s.population.*f.member;
+    const car::UniformRange d = s.drivers.population.*f.member;
     EXPECT_NE(draws->cells[3].find("`" + std::string(f.key) + "` [" + shortest_number(d.lo) + ", " +
                                    shortest_number(d.hi) + "]"),
               std::string::npos)
@@ -188,7 +188,7 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   for (const Row& r : rows)
     if (!r.keys.empty() && r.keys[0] == "drivers.distraction.*") glances = &r;
   ASSERT_NE(glances, nullptr);
-  for (const auto& [prefix, d, first] : {std::tuple{"eyes_off", s.distraction.eyes_off, 1}, {"eyes_on", s.distraction.eyes_on, 0}})
+  for (const auto& [prefix, d, first] : {std::tuple{"eyes_off", s.drivers.distraction.eyes_off, 1}, {"eyes_on", s.drivers.distraction.eyes_on, 0}})
     for (std::size_t i = first; i < kLognormalFields.size(); ++i)
       EXPECT_NE(glances->cells[3].find("`" + std::string(prefix) + std::string(kLognormalFields[i].key) + "` " +
                                        default_text(d, kLognormalFields[i])),

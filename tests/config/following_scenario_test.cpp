@@ -30,8 +30,8 @@ TEST(FollowingScenario, DefaultsAreSection5s) {
   EXPECT_EQ(s.learner.params.initial_value, 1.0);
   EXPECT_EQ(s.learner.train_hold_s, 0.66);
   EXPECT_EQ(s.learner.test_hold_s, 0.25);
-  EXPECT_EQ(s.phases.train_duration_s, 900.0);
-  EXPECT_EQ(s.phases.test_duration_s, 600.0);
+  EXPECT_EQ(s.simulation.train_duration_s, 900.0);
+  EXPECT_EQ(s.simulation.test_duration_s, 600.0);
   EXPECT_EQ(s.phases.subjects, 12);
   EXPECT_TRUE(s.phases.subjects_distracted);
   EXPECT_TRUE(s.phases.common_seeds);
@@ -119,7 +119,7 @@ TEST(FollowingScenario, OverridesAreValidatedLikeTheFile) {
 
 TEST(FollowingScenario, Section5DeparturesAreOffByDefaultAndRoundTrip) {
   const FollowingScenario d = load_text(kMode);
-  EXPECT_EQ(d.trainer.time_headway_s, 0.0);  // the trainer's own draw
+  EXPECT_EQ(d.phases.train.time_headway_s, 0.0);  // the trainer's own draw
   EXPECT_EQ(d.reward.danger_penalty, 0.0);  // collisions only (Section 5.1)
   EXPECT_EQ(d.learner.min_tries_per_action, 0);  // the strongly satisficing set from the first try
   EXPECT_EQ(d.learner.seed, 0u);                  // derived from the root seed
@@ -127,7 +127,7 @@ TEST(FollowingScenario, Section5DeparturesAreOffByDefaultAndRoundTrip) {
                            "[phases.train]\ntime_headway_s = 0.8\n[reward]\ndanger_penalty = 0.5\n"
                            "[learner]\nmin_tries_per_action = 3\nseed = 7\n";
   const FollowingScenario s = load_text(text);
-  EXPECT_EQ(s.trainer.time_headway_s, 0.8);
+  EXPECT_EQ(s.phases.train.time_headway_s, 0.8);
   EXPECT_EQ(s.reward.danger_penalty, 0.5);
   EXPECT_EQ(s.learner.min_tries_per_action, 3);
   EXPECT_EQ(s.learner.seed, 7u);
@@ -154,7 +154,7 @@ TEST(FollowingScenario, EffectiveScenarioRoundTripsExactly) {
     const auto& fb = std::get<FollowingScenario>(b.spec);
     EXPECT_EQ(fb.learner.params.gamma, 0.9);
     EXPECT_EQ(fb.world.dt_s, fa.world.dt_s);
-    EXPECT_EQ(fb.trainer.scripted.pedal_trace.size(), fa.trainer.scripted.pedal_trace.size());
+    EXPECT_EQ(fb.drivers.scripted.pedal_trace.size(), fa.drivers.scripted.pedal_trace.size());
     EXPECT_EQ(fb.expectations, fa.expectations);
   }
 }
@@ -186,7 +186,7 @@ TEST(FollowingScenario, ScriptedSpeedScheduleAndSettingsRoundTrip) {
                                         "speed_time_constant_s = 1.5\nmax_accel_mps2 = 1.2\nfoot_transfer_s = 0.3\n"
                                         "brake_margin_mps2 = 0.2\ntracking_stiffness_Npm = 15000\n"
                                         "tracking_damping_Nspm = 200\n");
-  const car::ScriptedDriverParams& p = s.trainer.scripted;
+  const car::ScriptedDriverParams& p = s.drivers.scripted;
   ASSERT_EQ(p.kind, car::ScriptedDriverParams::Kind::SpeedSchedule);
   ASSERT_EQ(p.speed_schedule.size(), 3u);
   EXPECT_EQ(p.speed_schedule[1].time_s, 10.0);
@@ -200,16 +200,16 @@ TEST(FollowingScenario, ScriptedSpeedScheduleAndSettingsRoundTrip) {
   const std::string text = effective_scenario_toml(s);
   const auto back = std::get<FollowingScenario>(load_scenario_text(text, "effective.toml", "/nonexistent").spec);
   EXPECT_EQ(effective_scenario_toml(back), text);
-  EXPECT_EQ(back.trainer.scripted.speed_schedule.size(), 3u);
-  EXPECT_EQ(back.trainer.scripted.tracking_foot.stiffness_Npm, 15000.0);
+  EXPECT_EQ(back.drivers.scripted.speed_schedule.size(), 3u);
+  EXPECT_EQ(back.drivers.scripted.tracking_foot.stiffness_Npm, 15000.0);
 }
 
 TEST(FollowingScenario, ScriptedTrainerReadsTheShippedTrace) {
   const LoadedScenario l = load_scenario(kScenarios / "following" / "replay.toml");
   const auto& s = std::get<FollowingScenario>(l.spec);
-  ASSERT_EQ(s.trainer.kind, TrainerSpec::Kind::Scripted);
-  ASSERT_GT(s.trainer.scripted.pedal_trace.size(), 100u);
-  EXPECT_EQ(s.trainer.scripted.pedal_trace.front().time_s, 0.0);
+  ASSERT_EQ(s.drivers.trainer, DriversSpec::Trainer::Scripted);
+  ASSERT_GT(s.drivers.scripted.pedal_trace.size(), 100u);
+  EXPECT_EQ(s.drivers.scripted.pedal_trace.front().time_s, 0.0);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ TEST(FollowingSweepPlan, ShippedSweepsExpandAndValidate) {
   const SweepSpec seeds = read_sweep_file(kSweeps / "section5_seeds.toml");
   const SweepPlan ps = expand_sweep(seeds);
   EXPECT_EQ(ps.runs.size(), 8u);
-  EXPECT_EQ(load_following_sweep_scenarios(seeds, ps)[7].phases.train_duration_s, 900.0);
+  EXPECT_EQ(load_following_sweep_scenarios(seeds, ps)[7].simulation.train_duration_s, 900.0);
   // A full grid: 2 x 2 x 2 configurations x 8 seeds, all on the same 8 seeds.
   const SweepSpec factors = read_sweep_file(kSweeps / "section5_factors.toml");
   const SweepPlan pf = expand_sweep(factors);
@@ -105,7 +105,7 @@ TEST(FollowingSweepPlan, ShippedSweepsExpandAndValidate) {
   EXPECT_EQ(pf.runs[8].values, (std::vector<std::string>{"0.001", "false", "0.5"}));
   const auto s = load_following_sweep_scenarios(factors, pf);
   EXPECT_EQ(s[63].learner.params.tremble_H, 0.0);
-  EXPECT_TRUE(s[63].trainer.distracted);
+  EXPECT_TRUE(s[63].phases.train.distracted);
   EXPECT_EQ(s[63].learner.params.gamma, 0.5);
   EXPECT_EQ(s[0].learner.params.gamma, 0.95);
 }
