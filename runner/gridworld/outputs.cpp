@@ -5,44 +5,28 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/number_text.h"
 
 #include "learner/table_io.h"
 #include "runner/gridworld/converged_to.h"
 #include "runner/gridworld/figures.h"
 #include "runner/gridworld/pictures.h"
 #include "runner/gridworld/report.h"
+#include "runner/gridworld/result_columns.h"
 #include "runner/output/made_by.h"
 
 namespace satsim::runner {
 
 std::string curve_csv(const std::vector<AlgorithmResult>& results) {
-  std::string out =
-      "algorithm,epoch,path_length_mean,path_length_sd,path_length_ci95,collisions_mean,collisions_sd,"
-      "collisions_ci95,reached_fraction,exploration_set_mean\n";
-  for (const auto& r : results) {
-    const std::string name(learner::algorithm_name(r.algorithm));
-    for (const auto& c : r.curve) {
-      out += name + ',' + std::to_string(c.epoch) + ',' + shortest_number(c.path_length_mean) + ',' +
-             shortest_number(c.path_length_sd) + ',' + shortest_number(c.path_length_ci95) + ',' +
-             shortest_number(c.collisions_mean) + ',' + shortest_number(c.collisions_sd) + ',' +
-             shortest_number(c.collisions_ci95) + ',' + shortest_number(c.reached_fraction) + ',' +
-             shortest_number(c.exploration_set_mean) + '\n';
-    }
-  }
+  std::string out = result_header(kCurveColumns) + '\n';
+  for (const auto& r : results)
+    for (const auto& c : r.curve) append_result_row(out, learner::algorithm_name(r.algorithm), c, kCurveColumns);
   return out;
 }
 
 std::string worlds_csv(const std::vector<AlgorithmResult>& results) {
-  std::string out = "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
-  for (const auto& r : results) {
-    const std::string name(learner::algorithm_name(r.algorithm));
-    for (const auto& w : r.worlds) {
-      out += name + ',' + std::to_string(w.world) + ',' + std::to_string(w.obstacles) + ',' +
-             std::to_string(w.shortest_path) + ',' + shortest_number(w.steady_path_length) + ',' +
-             shortest_number(w.steady_collisions) + ',' + std::to_string(w.convergence_epoch) + '\n';
-    }
-  }
+  std::string out = result_header(kWorldColumns) + '\n';
+  for (const auto& r : results)
+    for (const auto& w : r.worlds) append_result_row(out, learner::algorithm_name(r.algorithm), w, kWorldColumns);
   return out;
 }
 

@@ -19,6 +19,15 @@
 namespace satsim::runner {
 namespace {
 
+// The column of sweep_algorithms.csv that holds the steady reached fraction (the
+// algorithm's name is column 0).
+constexpr std::size_t kReachedColumn = [] {
+  for (std::size_t i = 0; i < kAlgorithmColumns.size(); ++i)
+    if (std::string_view(kAlgorithmColumns[i].name) == "steady_reached_fraction") return i + 1;
+  return std::size_t{0};
+}();
+static_assert(kReachedColumn > 0, "sweep_algorithms.csv has a steady_reached_fraction column");
+
 // One world of one run, for one algorithm.
 struct Unit {
   std::uint64_t seed = 0;
@@ -61,7 +70,7 @@ SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::
   std::string csv = "index,id,replicate,seed";
   for (const auto& a : plan.axes)
     if (a != "seed") (csv += ',') += csv_field(a);
-  for (const char* column : kSweepAlgorithmsColumns) (csv += ',') += column;
+  (csv += ',') += result_header(kAlgorithmColumns);
   csv += '\n';
   std::vector<std::string> config_order, group_order;
   std::map<std::string, std::vector<std::string>> config_cells;  // configuration -> its axis values
@@ -74,12 +83,12 @@ SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::
     const auto& rd = run_dirs[run.index];
     const auto algorithms_file = rd / "sweep_algorithms.csv";
     std::vector<std::pair<std::string, double>> reached;  // algorithm, steady reached fraction
-    for (const auto& row : read_csv_rows(algorithms_file, kSweepAlgorithmsColumns.size())) {
+    for (const auto& row : read_csv_rows(algorithms_file, kSweepAlgorithmsColumnCount)) {
       // Every cell is checked before it is copied: a merged table holds only numbers a run wrote.
       (void)csv_algorithm(row, 0, algorithms_file);
       for (std::size_t i = 1; i < row.size(); ++i)
-        (void)csv_cell<double>(row, i, algorithms_file, kSweepAlgorithmsColumns[i]);
-      reached.emplace_back(row[0], csv_cell<double>(row, 3, algorithms_file, kSweepAlgorithmsColumns[3]));
+        (void)csv_cell<double>(row, i, algorithms_file, sweep_algorithms_column(i));
+      reached.emplace_back(row[0], csv_cell<double>(row, kReachedColumn, algorithms_file, "steady_reached_fraction"));
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)

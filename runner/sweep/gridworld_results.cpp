@@ -14,6 +14,22 @@ AlgorithmResult& result_for(std::vector<AlgorithmResult>& rs, const CsvRow& row,
                    "algorithm '" + row[0] + "' is not in sweep_algorithms.csv");
 }
 
+// A row's columns after the algorithm's name into a record; derived columns are skipped.
+template <class Record, std::size_t N>
+Record read_result_row(const CsvRow& row, const std::array<ResultColumn<Record>, N>& columns,
+                       const std::filesystem::path& path) {
+  Record r;
+  for (std::size_t i = 0; i < N; ++i)
+    std::visit(
+        [&](auto v) {
+          using V = decltype(v);
+          if constexpr (std::is_member_object_pointer_v<V>)
+            r.*v = csv_cell<std::remove_reference_t<decltype(r.*v)>>(row, i + 1, path, columns[i].name);
+        },
+        columns[i].value);
+  return r;
+}
+
 }  // namespace
 
 learner::Algorithm csv_algorithm(const CsvRow& row, std::size_t i, const std::filesystem::path& path) {
@@ -24,50 +40,24 @@ learner::Algorithm csv_algorithm(const CsvRow& row, std::size_t i, const std::fi
   return *a;
 }
 
+std::string_view sweep_algorithms_column(std::size_t i) {
+  return i == 0 ? "algorithm" : kAlgorithmColumns.at(i - 1).name;
+}
+
 std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_dir) {
   std::vector<AlgorithmResult> out;
   const auto algorithms = run_dir / "sweep_algorithms.csv";
-  for (const auto& row : read_csv_rows(algorithms, kSweepAlgorithmsColumns.size())) {
-    AlgorithmResult r;
+  for (const auto& row : read_csv_rows(algorithms, 1 + kAlgorithmColumns.size())) {
+    AlgorithmResult r = read_result_row(row, kAlgorithmColumns, algorithms);
     r.algorithm = csv_algorithm(row, 0, algorithms);
-    r.steady_path_length = csv_cell<double>(row, 1, algorithms, kSweepAlgorithmsColumns[1]);
-    r.steady_collisions = csv_cell<double>(row, 2, algorithms, kSweepAlgorithmsColumns[2]);
-    r.steady_reached_fraction = csv_cell<double>(row, 3, algorithms, kSweepAlgorithmsColumns[3]);
-    r.convergence_epoch_mean = csv_cell<double>(row, 4, algorithms, kSweepAlgorithmsColumns[4]);
-    r.worlds_converged = csv_cell<int>(row, 5, algorithms, kSweepAlgorithmsColumns[5]);
-    r.env_steps = csv_cell<std::uint64_t>(row, 7, algorithms, kSweepAlgorithmsColumns[7]);
-    r.capped_epochs = csv_cell<std::uint64_t>(row, 8, algorithms, kSweepAlgorithmsColumns[8]);
-    r.test_trials = csv_cell<std::uint64_t>(row, 9, algorithms, kSweepAlgorithmsColumns[9]);
-    r.capped_test_trials = csv_cell<std::uint64_t>(row, 10, algorithms, kSweepAlgorithmsColumns[10]);
-    r.steady_path_length_ci95 = csv_cell<double>(row, 11, algorithms, kSweepAlgorithmsColumns[11]);
-    r.steady_collisions_ci95 = csv_cell<double>(row, 12, algorithms, kSweepAlgorithmsColumns[12]);
     out.push_back(std::move(r));
   }
   const auto worlds = run_dir / "sweep_worlds.csv";
-  for (const auto& row : read_csv_rows(worlds, 7)) {
-    WorldResult w;
-    w.world = csv_cell<int>(row, 1, worlds, "world");
-    w.obstacles = csv_cell<int>(row, 2, worlds, "obstacles");
-    w.shortest_path = csv_cell<int>(row, 3, worlds, "shortest_path");
-    w.steady_path_length = csv_cell<double>(row, 4, worlds, "steady_path_length");
-    w.steady_collisions = csv_cell<double>(row, 5, worlds, "steady_collisions");
-    w.convergence_epoch = csv_cell<int>(row, 6, worlds, "convergence_epoch");
-    result_for(out, row, worlds).worlds.push_back(std::move(w));
-  }
+  for (const auto& row : read_csv_rows(worlds, 1 + kWorldColumns.size()))
+    result_for(out, row, worlds).worlds.push_back(read_result_row(row, kWorldColumns, worlds));
   const auto curve = run_dir / "curve.csv";
-  for (const auto& row : read_csv_rows(curve, 10)) {
-    CurvePoint c;
-    c.epoch = csv_cell<int>(row, 1, curve, "epoch");
-    c.path_length_mean = csv_cell<double>(row, 2, curve, "path_length_mean");
-    c.path_length_sd = csv_cell<double>(row, 3, curve, "path_length_sd");
-    c.path_length_ci95 = csv_cell<double>(row, 4, curve, "path_length_ci95");
-    c.collisions_mean = csv_cell<double>(row, 5, curve, "collisions_mean");
-    c.collisions_sd = csv_cell<double>(row, 6, curve, "collisions_sd");
-    c.collisions_ci95 = csv_cell<double>(row, 7, curve, "collisions_ci95");
-    c.reached_fraction = csv_cell<double>(row, 8, curve, "reached_fraction");
-    c.exploration_set_mean = csv_cell<double>(row, 9, curve, "exploration_set_mean");
-    result_for(out, row, curve).curve.push_back(c);
-  }
+  for (const auto& row : read_csv_rows(curve, 1 + kCurveColumns.size()))
+    result_for(out, row, curve).curve.push_back(read_result_row(row, kCurveColumns, curve));
   return out;
 }
 

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <filesystem>
+#include <string_view>
 
 #include "runner/gridworld/experiment.h"
+#include "runner/gridworld/result_columns.h"
 #include "runner/sweep/results.h"
 
 namespace satsim::runner {
@@ -13,12 +15,9 @@ namespace satsim::runner {
 // Field `i` of `row` as an algorithm name (learner/algorithm.h), else a located InputError.
 learner::Algorithm csv_algorithm(const CsvRow& row, std::size_t i, const std::filesystem::path& path);
 
-// The columns of a run's sweep_algorithms.csv, in order (written by sweep_algorithms_csv).
-inline constexpr std::array<const char*, 13> kSweepAlgorithmsColumns = {
-    "algorithm",          "steady_path_length", "steady_collisions",       "steady_reached_fraction",
-    "convergence_epoch_mean", "worlds_converged", "worlds",                "env_steps",
-    "capped_epochs",      "test_trials",        "capped_test_trials",      "steady_path_length_ci95",
-    "steady_collisions_ci95"};
+// The columns of a run's sweep_algorithms.csv, in order, "algorithm" first.
+inline constexpr std::size_t kSweepAlgorithmsColumnCount = 1 + kAlgorithmColumns.size();
+std::string_view sweep_algorithms_column(std::size_t i);
 
 // A finished run's results, read from sweep_algorithms.csv, sweep_worlds.csv and
 // curve.csv. Numbers were written as shortest round-trip text, so every field equals

@@ -6,9 +6,9 @@
 #include <optional>
 
 #include "config/scenario.h"
-#include "core/number_text.h"
 #include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/outputs.h"
+#include "runner/gridworld/result_columns.h"
 #include "runner/output/run_folder.h"
 #include "runner/sweep/eta.h"
 #include "runner/sweep/gridworld_results.h"
@@ -16,29 +16,9 @@
 
 namespace satsim::runner {
 
-std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results) {
-  std::string out = "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n";
-  for (const auto& r : results)
-    for (const auto& w : r.worlds)
-      out += std::string(learner::algorithm_name(r.algorithm)) + ',' + std::to_string(w.world) + ',' +
-             std::to_string(w.obstacles) + ',' + std::to_string(w.shortest_path) + ',' +
-             shortest_number(w.steady_path_length) + ',' + shortest_number(w.steady_collisions) + ',' +
-             std::to_string(w.convergence_epoch) + '\n';
-  return out;
-}
-
 std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results) {
-  std::string out;
-  for (const char* column : kSweepAlgorithmsColumns) (out += out.empty() ? "" : ",") += column;
-  out += '\n';
-  for (const auto& r : results)
-    out += std::string(learner::algorithm_name(r.algorithm)) + ',' + shortest_number(r.steady_path_length) + ',' +
-           shortest_number(r.steady_collisions) + ',' + shortest_number(r.steady_reached_fraction) + ',' +
-           shortest_number(r.convergence_epoch_mean) + ',' + std::to_string(r.worlds_converged) + ',' +
-           std::to_string(r.worlds.size()) + ',' + std::to_string(r.env_steps) + ',' +
-           std::to_string(r.capped_epochs) + ',' + std::to_string(r.test_trials) + ',' +
-           std::to_string(r.capped_test_trials) + ',' + shortest_number(r.steady_path_length_ci95) + ',' +
-           shortest_number(r.steady_collisions_ci95) + '\n';
+  std::string out = result_header(kAlgorithmColumns) + '\n';
+  for (const auto& r : results) append_result_row(out, learner::algorithm_name(r.algorithm), r, kAlgorithmColumns);
   return out;
 }
 
@@ -125,7 +105,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         const auto results = run_grid_experiment(scenario, eo);
         learners_done.fetch_add(learners_of(scenario) - counted);
         auto files = gridworld_outputs(scenario, results);
-        files.add("sweep_worlds.csv", sweep_worlds_csv(results));
+        files.add("sweep_worlds.csv", worlds_csv(results));  // what merge reads; worlds.csv may change
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
         files.add("done", p.run.marker);  // a folder with `done` holds the whole run
         replace_folder(run_dir, files);  // whole, never mixed; the checkpoint goes with the old folder

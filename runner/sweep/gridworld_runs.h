@@ -44,7 +44,7 @@ struct SweepPart {
 // to a run's position in the concatenation, so any N spreads every part's runs evenly.
 SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptions& options);
 
-std::string sweep_worlds_csv(const std::vector<AlgorithmResult>& results);
+// sweep_algorithms.csv: a row per algorithm (runner/gridworld/result_columns.h kAlgorithmColumns).
 std::string sweep_algorithms_csv(const std::vector<AlgorithmResult>& results);
 
 }  // namespace satsim::runner
