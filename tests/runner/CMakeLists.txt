@@ -40,6 +40,10 @@ target_sources(runner_test PRIVATE pool/worker_pool_test.cpp)
 target_sources(runner_test PRIVATE stats/wilson_interval_test.cpp output/output_set_test.cpp mode_dispatch_test.cpp)
 # What a gridworld algorithm converged to (runner/gridworld/converged_to.h): goal or no goal, in summary.json.
 target_sources(runner_test PRIVATE gridworld/converged_to_test.cpp)
+# The gridworld result files' columns (runner/gridworld/result_columns.h), by hand.
+target_sources(runner_test PRIVATE gridworld/result_columns_test.cpp)
+# The scenario's pedal environments (runner/following/env.h): the keys reach the model unchanged; the seeds.
+target_sources(runner_test PRIVATE following/env_test.cpp following/metrics_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp
@@ -49,7 +53,7 @@ satsim_add_test(resume_cli_test SOURCES resume_cli_test.cpp LIBS nlohmann_json::
 target_compile_definitions(resume_cli_test PRIVATE SATSIM_EXE="$<TARGET_FILE:satsim>")
 add_dependencies(resume_cli_test satsim)
 # Car-following sweeps: defaults, shards and threads give the same bytes, the report by hand, located errors.
-satsim_add_test(sweep_following_test SOURCES sweep/following_runs_test.cpp LIBS satsim_runner)
+satsim_add_test(sweep_following_test SOURCES sweep/following_runs_test.cpp sweep/following_merge_test.cpp LIBS satsim_runner)
 target_link_libraries(sweep_following_test PRIVATE nlohmann_json::nlohmann_json)
 # `satsim sweep` on a car-following sweep with a bad axis key: one line, exit 2, nothing written.
 add_test(NAME satsim_sweep_following_cli
