@@ -13,6 +13,7 @@
 #include "runner/checkpoint/file.h"
 #include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/learner_board.h"
+#include "runner/gridworld/test_trial.h"
 #include "runner/pool/worker_pool.h"
 #include "runner/stats/statistics.h"
 #include "sim/gridworld/grid_map.h"
@@ -86,23 +87,13 @@ bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::
     finite.check(agent.tables(), where);
     if ((epoch + 1) % x.test_every != 0) continue;
 
-    std::uint32_t ts = world.start_state();
-    int steps = 0, collisions = 0;
-    bool reached = false;
-    while (steps < x.test_step_cap) {
-      const grid::GridStep r = world.step(ts, agent.test_action(ts, test_rng), test_rng);
-      ++steps;
-      collisions += r.collided ? 1 : 0;
-      if (r.terminal) {
-        reached = true;
-        break;
-      }
-      ts = r.next;
-    }
-    t.env_steps += static_cast<std::uint64_t>(steps);
-    t.path_length.push_back(steps);
-    t.collisions.push_back(collisions);
-    t.reached.push_back(reached ? 1.0 : 0.0);
+    const TestTrial trial = run_test_trial(
+        world, x.test_step_cap, test_rng, [&](std::uint32_t ts, Rng& rng) { return agent.test_action(ts, rng); },
+        [](std::uint32_t, auto, const Rng&) {}, [](std::uint32_t, const grid::GridStep&) {});
+    t.env_steps += static_cast<std::uint64_t>(trial.steps);
+    t.path_length.push_back(trial.steps);
+    t.collisions.push_back(trial.collisions);
+    t.reached.push_back(trial.reached ? 1.0 : 0.0);
     t.exploration_set.push_back(set_steps > 0 ? static_cast<double>(set_sum) / static_cast<double>(set_steps) : 0.0);
     set_sum = set_steps = 0;
   }

@@ -5,6 +5,7 @@
 
 #include "core/rng.h"
 #include "learner/any_learner.h"
+#include "runner/gridworld/test_trial.h"
 
 namespace satsim::runner {
 
@@ -31,31 +32,28 @@ TrialReplay replay_test_trial(learner::Algorithm algorithm, const learner::Table
 
   Rng rng(seed);
   TrialReplay t;
-  std::uint32_t s = world.start_state();
-  t.cells.push_back(s);
-  while (t.steps < step_cap) {
-    const auto a = std::visit([&](const auto& l) { return l.test_action(s, rng); }, agent);
-    // The slip draw is peeked on a copy so the hazard cell entered can be drawn too;
-    // world.step then makes the same draw from `rng`.
-    Rng peek = rng;
-    const std::uint32_t direction = world.actual_direction(a, peek);
-    const grid::GridStep r = world.step(s, a, rng);
-    ++t.steps;
-    if (r.collided) {
-      ++t.collisions;
-      t.bumps.emplace_back(s, direction);
-    }
-    if (r.hazard) {
-      ++t.hazards;
-      t.cells.push_back(neighbour_cell(world.map(), s, direction));
-    }
-    t.cells.push_back(r.next);
-    if (r.terminal) {
-      t.reached = true;
-      break;
-    }
-    s = r.next;
-  }
+  t.cells.push_back(world.start_state());
+  std::uint32_t direction = 0;  // of the step being taken, after slip
+  const TestTrial trial = run_test_trial(
+      world, step_cap, rng,
+      [&](std::uint32_t s, Rng& r) { return std::visit([&](const auto& l) { return l.test_action(s, r); }, agent); },
+      [&](std::uint32_t, auto a, const Rng& r) {
+        // The slip draw is peeked on a copy so the hazard cell entered can be drawn too;
+        // world.step then makes the same draw.
+        Rng peek = r;
+        direction = world.actual_direction(a, peek);
+      },
+      [&](std::uint32_t s, const grid::GridStep& r) {
+        if (r.collided) t.bumps.emplace_back(s, direction);
+        if (r.hazard) {
+          ++t.hazards;
+          t.cells.push_back(neighbour_cell(world.map(), s, direction));
+        }
+        t.cells.push_back(r.next);
+      });
+  t.steps = trial.steps;
+  t.collisions = trial.collisions;
+  t.reached = trial.reached;
   return t;
 }
 

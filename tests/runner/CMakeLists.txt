@@ -41,7 +41,7 @@ target_sources(runner_test PRIVATE stats/wilson_interval_test.cpp output/output_
 # What a gridworld algorithm converged to (runner/gridworld/converged_to.h): goal or no goal, in summary.json.
 target_sources(runner_test PRIVATE gridworld/converged_to_test.cpp)
 # The gridworld result files' columns (runner/gridworld/result_columns.h), by hand.
-target_sources(runner_test PRIVATE gridworld/result_columns_test.cpp)
+target_sources(runner_test PRIVATE gridworld/result_columns_test.cpp gridworld/test_trial_test.cpp)
 # The scenario's pedal environments (runner/following/env.h): the keys reach the model unchanged; the seeds.
 target_sources(runner_test PRIVATE following/env_test.cpp following/metrics_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
