@@ -91,8 +91,8 @@ void read_vehicle(Section& vehicles, const char* name, car::VehicleParams& v) {
 void read_vehicles(Section& root, FollowingScenario& s) {
   auto sec = root.section("vehicles");
   if (!sec) return;
-  read_vehicle(*sec, "lead", s.lead_vehicle);
-  read_vehicle(*sec, "ego", s.ego_vehicle);
+  read_vehicle(*sec, "lead", s.vehicles.lead);
+  read_vehicle(*sec, "ego", s.vehicles.ego);
   sec->finish();
 }
 
@@ -520,8 +520,8 @@ toml::table following_scenario_to_toml(const FollowingScenario& s) {
       {"seed", static_cast<std::int64_t>(s.seed)},
       {"simulation", simulation},
       {"road", road_toml(w)},
-      {"vehicles", toml::table{{"lead", fields_toml(s.lead_vehicle, kVehicleFields)},
-                               {"ego", fields_toml(s.ego_vehicle, kVehicleFields)}}},
+      {"vehicles", toml::table{{"lead", fields_toml(s.vehicles.lead, kVehicleFields)},
+                               {"ego", fields_toml(s.vehicles.ego, kVehicleFields)}}},
       {"lead", lead_toml(s.lead)},
       {"drivers", drivers_toml(s)},
       {"pedal", pedal_toml(s.pedal)},

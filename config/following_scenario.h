@@ -45,6 +45,12 @@ struct SimulationSpec {
   double test_duration_s = 600.0;      // Section 5.2: two 10-minute segments per subject
 };
 
+// [vehicles.lead] and [vehicles.ego].
+struct VehiclesSpec {
+  car::VehicleParams lead;
+  car::VehicleParams ego;
+};
+
 // [drivers]: who trains (a synthetic driver, population member 0, or a scripted pedal
 // trace) and who is tested (the population's other members).
 struct DriversSpec {
@@ -131,8 +137,7 @@ struct FollowingScenario {
   std::uint64_t seed = 1;
   SimulationSpec simulation;           // the phases' durations
   car::WorldParams world;              // dt_s ([simulation]) and the [road] keys
-  car::VehicleParams lead_vehicle;
-  car::VehicleParams ego_vehicle;
+  VehiclesSpec vehicles;
   LeadSpec lead;
   DriversSpec drivers;
   car::PedalParams pedal;

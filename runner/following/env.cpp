@@ -10,8 +10,8 @@ car::PedalEnvModel scenario_model(const config::FollowingScenario& s, bool distr
   car::PedalEnvModel m;
   car::CarFollowingParams& p = m.scene;
   p.world = s.world;
-  p.lead_vehicle = s.lead_vehicle;
-  p.ego_vehicle = s.ego_vehicle;
+  p.lead_vehicle = s.vehicles.lead;
+  p.ego_vehicle = s.vehicles.ego;
   p.lead_controller = s.lead.controller;
   p.pedal = s.pedal;
   p.sensors = s.learner.sensors;

@@ -200,7 +200,7 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
     if (!r.keys.empty() && r.keys[0] == "vehicles.lead.*") vehicles = &r;
   ASSERT_NE(vehicles, nullptr);
   for (const auto& f : kVehicleFields)
-    EXPECT_NE(vehicles->cells[3].find("`" + std::string(f.key) + "` " + default_text(s.lead_vehicle, f) + " " +
+    EXPECT_NE(vehicles->cells[3].find("`" + std::string(f.key) + "` " + default_text(s.vehicles.lead, f) + " " +
                                       range_text(f.range)),
               std::string::npos)
         << f.key;
