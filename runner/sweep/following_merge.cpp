@@ -54,7 +54,6 @@ std::string interval(const SampleSummary& s) {
   return report_number(s.mean - s.ci95) + " … " + report_number(s.mean + s.ci95);
 }
 
-
 // The runs of a sweep grouped for the report. A configuration is the axis values but
 // seed; a group is the unpaired axes' values, an arm within it the paired axes' values.
 struct Grouping {

@@ -88,7 +88,7 @@ SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::
       (void)csv_algorithm(row, 0, algorithms_file);
       for (std::size_t i = 1; i < row.size(); ++i)
         (void)csv_cell<double>(row, i, algorithms_file, sweep_algorithms_column(i));
-      reached.emplace_back(row[0], csv_cell<double>(row, kReachedColumn, algorithms_file, "steady_reached_fraction"));
+      reached.emplace_back(row[0], csv_cell<double>(row, kReachedColumn, algorithms_file, sweep_algorithms_column(kReachedColumn)));
       csv += std::to_string(run.index) + "," + run.id + "," + std::to_string(run.replicate) + "," +
              std::to_string(run.seed);
       for (std::size_t a = 0; a < run.values.size(); ++a)

@@ -47,7 +47,7 @@ std::string_view sweep_algorithms_column(std::size_t i) {
 std::vector<AlgorithmResult> read_run_results(const std::filesystem::path& run_dir) {
   std::vector<AlgorithmResult> out;
   const auto algorithms = run_dir / "sweep_algorithms.csv";
-  for (const auto& row : read_csv_rows(algorithms, 1 + kAlgorithmColumns.size())) {
+  for (const auto& row : read_csv_rows(algorithms, kSweepAlgorithmsColumnCount)) {
     AlgorithmResult r = read_result_row(row, kAlgorithmColumns, algorithms);
     r.algorithm = csv_algorithm(row, 0, algorithms);
     out.push_back(std::move(r));

@@ -105,7 +105,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         const auto results = run_grid_experiment(scenario, eo);
         learners_done.fetch_add(learners_of(scenario) - counted);
         auto files = gridworld_outputs(scenario, results);
-        files.add("sweep_worlds.csv", worlds_csv(results));  // what merge reads; worlds.csv may change
+        files.add("sweep_worlds.csv", worlds_csv(results));  // what merge reads: worlds.csv's text
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
         files.add("done", p.run.marker);  // a folder with `done` holds the whole run
         replace_folder(run_dir, files);  // whole, never mixed; the checkpoint goes with the old folder
