@@ -19,7 +19,7 @@ endfunction()
 # Summaries, intervals, the Wilcoxon test and the reports' number format.
 satsim_runner_library(stats stats/statistics.cpp stats/wilcoxon.cpp)
 # The one worker pool of every parallel loop (runner/pool/worker_pool.h).
-satsim_runner_library(pool pool/worker_pool.cpp)
+satsim_runner_library(pool pool/worker_pool.cpp pool/spare_threads.cpp)
 target_link_libraries(satsim_runner_pool PUBLIC Threads::Threads)
 # Checkpoint files of interrupted runs (runner/checkpoint/file.h); each mode encodes its own state.
 satsim_runner_library(checkpoint checkpoint/file.cpp)

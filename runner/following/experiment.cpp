@@ -79,6 +79,7 @@ std::vector<SubjectResult> run_subjects(const config::FollowingScenario& s,
   const std::size_t already = n - todo.size();
   PoolLoop loop;
   loop.stop = [] { return stop_requested(); };  // between subjects; a subject stops itself too
+  loop.borrow = options.borrow;
   std::size_t shown = ~std::size_t{0};
   if (options.progress)
     loop.supervise = [&](std::size_t done) {

@@ -27,6 +27,7 @@
 #include "learner/table_io.h"
 #include "runner/following/metrics.h"
 #include "runner/following/training.h"
+#include "runner/pool/spare_threads.h"
 #include "runner/stats/wilcoxon.h"
 #include "sim/car/population.h"
 
@@ -63,6 +64,9 @@ struct FollowingCheckpoint;  // runner/following/checkpoint.h
 
 struct FollowingOptions {
   int threads = 1;
+  // Threads the test subjects may borrow beyond `threads` while a sweep's other workers have
+  // no run left (runner/pool/spare_threads.h); none by default.
+  Borrowing borrow;
   std::function<void(std::size_t, std::size_t)> progress;  // (subjects done, subjects), coordinating thread
   // Checkpoints (runner/following/checkpoint.h) into checkpoint_out/checkpoint/, at the first
   // boundary after checkpoint_every_s wall seconds (0: only on a stop); empty: none.

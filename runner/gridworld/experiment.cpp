@@ -178,7 +178,7 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
 // puts it on the board as finished or left. When this thread fails (a checkpoint that
 // cannot be written), the running learners are stopped at their next epoch boundary and
 // the workers joined before the error goes on.
-void train_learners(std::vector<LearnerSlot>& slots, int threads,
+void train_learners(std::vector<LearnerSlot>& slots, int threads, const Borrowing& borrow,
                     const std::function<void(std::size_t, EpochGate&, LearnerBoard&)>& job,
                     const std::function<void(std::size_t)>& progress,
                     const std::function<void(LearnerBoard&)>& checkpoint, double checkpoint_every_s) {
@@ -188,6 +188,7 @@ void train_learners(std::vector<LearnerSlot>& slots, int threads,
     if (slots[i].status != LearnerSlot::Status::Finished) todo.push_back(i);
   PoolLoop loop;
   loop.stop = [] { return stop_requested(); };
+  loop.borrow = borrow;
   auto last_checkpoint = std::chrono::steady_clock::now();
   loop.supervise = [&](std::size_t) {
     try {
@@ -305,7 +306,7 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
       });
       save_payload(std::move(payload));  // written outside it: workers never wait for the disk
     };
-    train_learners(current.learners, options.threads, job, progress,
+    train_learners(current.learners, options.threads, options.borrow, job, progress,
                    checkpoints ? std::function<void(LearnerBoard&)>(checkpoint) : nullptr, options.checkpoint_every_s);
     if (stop_requested()) {
       bool all_finished = true;

@@ -17,6 +17,7 @@
 #include "config/gridworld_scenario.h"
 #include "learner/algorithm.h"
 #include "learner/tables.h"
+#include "runner/pool/spare_threads.h"
 #include "sim/gridworld/grid_world.h"
 
 namespace satsim::runner {
@@ -79,6 +80,9 @@ struct GridCheckpoint;  // runner/gridworld/checkpoint.h
 
 struct ExperimentOptions {
   int threads = 1;
+  // Threads the learners may borrow beyond `threads` while a sweep's other workers have no
+  // run left (runner/pool/spare_threads.h); none by default.
+  Borrowing borrow;
   // Called from the coordinating thread with (learners finished, learners in all).
   std::function<void(std::size_t, std::size_t)> progress;
   // Checkpoints (runner/gridworld/checkpoint.h) into checkpoint_out/checkpoint/ at most every

@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <functional>
 
+#include "runner/pool/spare_threads.h"
+
 namespace satsim::runner {
 
 struct PoolLoop {
@@ -22,13 +24,22 @@ struct PoolLoop {
   // have all finished (also with zero jobs). When it throws, the workers take no new job,
   // are joined, and its exception propagates (before any job's). May be empty.
   std::function<void(std::size_t jobs_done)> supervise;
+  // Threads shared with nested loops (runner/pool/spare_threads.h). `borrow`: up to
+  // borrow.at_most workers beyond the loop's own, each running a job only while it holds a
+  // thread taken from borrow.from and giving it back after the job. `lend_to`: each of the
+  // loop's own workers that finds no job left gives it `lend_threads` threads (those its
+  // jobs ran nested loops on), so the loops still running can borrow them.
+  Borrowing borrow;
+  SpareThreads* lend_to = nullptr;
+  int lend_threads = 0;
 };
 
 // How many workers run `count` jobs on `threads` threads: at least 1, at most count.
 int pool_workers(std::size_t count, int threads);
 
-// Runs job(k) for k in [0, count) on pool_workers(count, threads) workers; returns when
-// every worker has finished, rethrowing the lowest-numbered failing job's exception.
+// Runs job(k) for k in [0, count) on pool_workers(count, threads) workers, and borrowed
+// ones when loop.borrow lends any; returns when every worker has finished, rethrowing the
+// lowest-numbered failing job's exception.
 void run_jobs(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
               const PoolLoop& loop = {});
 

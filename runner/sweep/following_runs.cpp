@@ -61,11 +61,12 @@ SweepSummary run_following_sweep(const SweepPlan& plan, const std::vector<config
   std::atomic<std::uint64_t> steps{0};
   run_sweep_jobs(
       pending.size(), options.threads,
-      [&](std::size_t k, int threads) {
+      [&](std::size_t k, int threads, const Borrowing& borrowing) {
         const std::size_t i = pending[k].index;
         const std::filesystem::path run_dir = dir / "runs" / plan.runs[i].id;
         FollowingOptions fo;
         fo.threads = threads;
+        fo.borrow = borrowing;  // the sweep's idle threads, once its other runs are done
         fo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
         fo.checkpoint_every_s = scenarios[i].output.checkpoint_every_s;
         const std::optional<FollowingCheckpoint> left =

@@ -81,12 +81,13 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
     };
   run_sweep_jobs(
       pending.size(), options.threads,
-      [&](std::size_t k, int threads) {
+      [&](std::size_t k, int threads, const Borrowing& borrowing) {
         const Pending& p = pending[k];
         const auto& scenario = (*p.part->scenarios)[p.run.index];
         const std::filesystem::path run_dir = p.part->dir / "runs" / p.part->plan->runs[p.run.index].id;
         ExperimentOptions eo;
         eo.threads = threads;
+        eo.borrow = borrowing;  // the sweep's idle threads, once its other runs are done
         eo.checkpoint_out = run_dir;  // a stopped or killed sweep goes on from here
         eo.checkpoint_every_s = scenario.checkpoint_every_s;
         const std::optional<GridCheckpoint> left =

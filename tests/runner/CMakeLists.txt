@@ -26,7 +26,7 @@ target_sources(sweep_test PRIVATE output/run_folder_test.cpp)
 target_sources(sweep_test PRIVATE sweep/merge_hint_test.cpp)
 # The number format of the sweep and bench reports (runner/stats/report_text.h).
 target_sources(sweep_test PRIVATE stats/report_text_test.cpp)
-# Sweep runs on the worker pool: each run's share of the threads, progress; the sweep ETA.
+# Sweep runs on the worker pool: each run's share of the threads, lending to the last runs, progress; the sweep ETA.
 target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
 # Which runs of a shard are left to run (runner/sweep/runs.h), for either mode.
 target_sources(sweep_test PRIVATE sweep/runs_test.cpp)
@@ -34,8 +34,9 @@ add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
 target_sources(runner_test PRIVATE gridworld/numerical_guard_test.cpp pool/first_failure_test.cpp)
-# The one worker pool (runner/pool/worker_pool.h): every job once, the lowest-numbered job's error on 1, 2 and 4 threads.
-target_sources(runner_test PRIVATE pool/worker_pool_test.cpp)
+# The one worker pool (runner/pool/worker_pool.h): every job once, the lowest-numbered job's error on 1, 2 and 4 threads;
+# threads lent between nested loops (runner/pool/spare_threads.h).
+target_sources(runner_test PRIVATE pool/worker_pool_test.cpp pool/spare_threads_test.cpp)
 # Direct tests of small pieces: the Wilson interval, output sets and folders, the mode dispatch's answers.
 target_sources(runner_test PRIVATE stats/wilson_interval_test.cpp output/output_set_test.cpp mode_dispatch_test.cpp)
 # What a gridworld algorithm converged to (runner/gridworld/converged_to.h): goal or no goal, in summary.json.

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -180,6 +181,67 @@ TEST(WorkerPool, ASupervisorErrorJoinsTheWorkersAndPropagates) {
     EXPECT_EQ(started.load(), ended.load()) << "no job is still running";
     EXPECT_GE(started.load(), 1);
   }
+}
+
+// Borrowing (runner/pool/spare_threads.h): a borrowed worker runs a job only while it holds
+// a spare thread, gives it back after, and leaves once no job is left.
+TEST(WorkerPool, WithNoSpareThreadEveryJobRunsOnTheOwnWorker) {
+  SpareThreads spare(0);
+  PoolLoop loop;
+  loop.borrow = {&spare, 3};
+  std::mutex m;
+  std::set<std::thread::id> ran_on;
+  std::vector<std::atomic<int>> runs(20);
+  run_jobs(20, 1, [&](std::size_t k) {
+    ++runs[k];
+    std::lock_guard lock(m);
+    ran_on.insert(std::this_thread::get_id());
+  }, loop);
+  for (auto& r : runs) EXPECT_EQ(r.load(), 1);
+  EXPECT_EQ(ran_on.size(), 1u) << "a borrowed worker ran a job with no thread to borrow";
+  EXPECT_EQ(spare.spare(), 0);
+}
+
+// One thread of its own and one spare: the two jobs each wait for the other to start, so
+// both end only if the borrowed worker runs beside the own one. The thread is given back.
+TEST(WorkerPool, ABorrowedThreadRunsBesideTheOwnWorkerAndIsGivenBack) {
+  SpareThreads spare(1);
+  PoolLoop loop;
+  loop.borrow = {&spare, 1};
+  Flag started[2];
+  bool met[2] = {false, false};
+  run_jobs(2, 1, [&](std::size_t k) {
+    started[k].raise();
+    met[k] = started[1 - k].wait();
+  }, loop);
+  EXPECT_TRUE(met[0] && met[1]);
+  EXPECT_EQ(spare.spare(), 1);
+}
+
+TEST(WorkerPool, TheLowestFailingJobsErrorWinsWithBorrowedWorkersToo) {
+  SpareThreads spare(2);
+  PoolLoop loop;
+  loop.borrow = {&spare, 2};
+  std::string error = "no error";
+  try {
+    run_jobs(8, 1, [](std::size_t k) {
+      if (k == 2 || k == 5) throw std::runtime_error("job " + std::to_string(k));
+    }, loop);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, "job 2");
+  EXPECT_EQ(spare.spare(), 2);
+}
+
+// Each of the 2 own workers of a 3-job loop finds no job left once and lends its 2 threads.
+TEST(WorkerPool, AnOwnWorkerWithNoJobLeftLendsItsThreads) {
+  SpareThreads spare(0);
+  PoolLoop loop;
+  loop.lend_to = &spare;
+  loop.lend_threads = 2;
+  run_jobs(3, 2, [](std::size_t) {}, loop);
+  EXPECT_EQ(spare.spare(), 4);
 }
 
 }  // namespace
