@@ -8,7 +8,9 @@
 // of the algorithm their index falls in, and the time since that report (times the run's
 // threads) is charged to that algorithm. An algorithm not measured yet is taken to cost the
 // mean of those measured. The ETA is the cost of every learner left, over all workers'
-// threads.
+// threads. Threads a run borrows at the sweep's end (runner/pool/spare_threads.h) are not
+// charged, so its last learners look cheaper than they were: the ETA errs short only
+// once few runs are left.
 
 #include <cstddef>
 #include <map>
