@@ -4,6 +4,8 @@
 # tests/runner/check/check_test.cpp, where their sources are mirrored).
 satsim_add_test(check_test SOURCES ${PROJECT_SOURCE_DIR}/tests/config/expectations_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/runner/check/check_test.cpp LIBS satsim_runner)
+# `satsim validate` on scenario and sweep files (runner/check/validate_file.h).
+target_sources(check_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner/check/validate_file_test.cpp)
 
 file(GLOB regression_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.toml)
 add_test(NAME regression_check

@@ -30,6 +30,8 @@ target_sources(sweep_test PRIVATE stats/report_text_test.cpp)
 target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
 # Which runs of a shard are left to run (runner/sweep/runs.h), for either mode.
 target_sources(sweep_test PRIVATE sweep/runs_test.cpp)
+# By hand: the gridworld sweep's merge (runner/sweep/gridworld_merge.h), the bench paper report (runner/paper/report.h).
+target_sources(sweep_test PRIVATE sweep/gridworld_merge_test.cpp paper/report_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
@@ -45,6 +47,8 @@ target_sources(runner_test PRIVATE gridworld/converged_to_test.cpp)
 target_sources(runner_test PRIVATE gridworld/result_columns_test.cpp gridworld/test_trial_test.cpp)
 # The scenario's pedal environments (runner/following/env.h): the keys reach the model unchanged; the seeds.
 target_sources(runner_test PRIVATE following/env_test.cpp following/metrics_test.cpp)
+# What summary.json says made a run (runner/output/made_by.h); a segment's step log and metrics (runner/following/recorder.h).
+target_sources(runner_test PRIVATE output/made_by_test.cpp following/recorder_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp

@@ -1,0 +1,212 @@
+// The report of `satsim bench paper` (runner/paper/report.h) from hand-made results: the
+// Section 4.4 and 4.3 tables and CSVs by hand, only the asked sections, a missing configuration
+// named, and the note that stands in for the plots without gnuplot.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "runner/paper/report.h"
+#include "tests/support/input_error_of.h"
+#include "tests/support/scratch_dir.h"
+
+namespace satsim::runner {
+namespace {
+
+namespace fs = std::filesystem;
+using learner::Algorithm;
+
+const test::ScratchRoot kRoot("satsim_paper_report_test");
+
+// While it lives, `command -v gnuplot` finds nothing (PATH names an empty folder), so the
+// report is the same whether or not gnuplot is installed here.
+class NoGnuplot {
+ public:
+  NoGnuplot() {
+    if (const char* p = std::getenv("PATH")) saved_ = p;
+    const fs::path empty = kRoot.fresh("empty_path");
+    fs::create_directories(empty);
+    ::setenv("PATH", empty.c_str(), 1);
+  }
+  ~NoGnuplot() {
+    if (saved_) ::setenv("PATH", saved_->c_str(), 1);
+    else ::unsetenv("PATH");
+  }
+  NoGnuplot(const NoGnuplot&) = delete;
+  NoGnuplot& operator=(const NoGnuplot&) = delete;
+
+ private:
+  std::optional<std::string> saved_;
+};
+
+// An algorithm's result in one world (the corridor): its steady collisions with their
+// interval, the world's convergence epoch, and the capped counts.
+AlgorithmResult corridor_result(Algorithm a, double collisions, double ci95, int convergence,
+                                std::uint64_t capped_epochs = 0, std::uint64_t capped_trials = 0) {
+  AlgorithmResult r;
+  r.algorithm = a;
+  r.steady_collisions = collisions;
+  r.steady_collisions_ci95 = ci95;
+  WorldResult w;
+  w.convergence_epoch = convergence;
+  r.worlds = {w};
+  r.capped_epochs = capped_epochs;
+  r.capped_test_trials = capped_trials;
+  return r;
+}
+
+// Section 4.4's results at the three slip levels (satisficing and normalised softmax only).
+PaperResults section_4_4() {
+  PaperResults r;
+  r.scale.learners = 4;
+  r.scale.epochs = 300;
+  r.scale.sections = {"4.4"};
+  r.env_steps = 12345;
+  r.corridor[0.6] = {corridor_result(Algorithm::Satisficing, 0.123456, 0.0456, 1200),
+                     corridor_result(Algorithm::NormalizedSoftmax, 2.5, 1.26, -1, 3, 1)};
+  CurvePoint c;
+  c.epoch = 100;
+  c.path_length_mean = 12.5;
+  c.collisions_mean = 0.25;
+  c.collisions_ci95 = 0.125;
+  r.corridor[0.6][0].curve = {c};
+  r.corridor[0.9] = {corridor_result(Algorithm::Satisficing, 0.05, 0.01, 800),
+                     corridor_result(Algorithm::NormalizedSoftmax, 0.07, 0.02, 950)};
+  r.corridor[0.99] = {corridor_result(Algorithm::Satisficing, 0, 0, -1),
+                      corridor_result(Algorithm::NormalizedSoftmax, 1234.4, 56.7, 40)};
+  return r;
+}
+
+TEST(PaperReport, Section44TableByHandAndOnlyTheSectionsAsked) {
+  const NoGnuplot no_gnuplot;
+  const fs::path out = kRoot.fresh("s44");
+  const std::string md = write_paper_report(section_4_4(), out);
+  // Learners 4 -> max(1, 4 / 10) = 1 learner a world in Section 4.3.
+  EXPECT_NE(md.find("Scale: 4 learners per configuration in Sections 4.2 and 4.4, 1 learner per world in Section "
+                    "4.3 (10 worlds a density), 300 learning epochs,"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Reproduce: `satsim bench paper --learners 4 --epochs 300`."), std::string::npos);
+  // Collisions at 3 significant digits ± the half-width at 2: 0.123456 -> 0.123, 0.0456 -> 0.046; 1.26 -> 1.3;
+  // 1234.4 keeps its integer digits: 1234; 56.7 -> 57. A convergence epoch of -1 is "never".
+  EXPECT_NE(md.find("| 0.60 | 0.123 ± 0.046 | 2.5 ± 1.3 | 1200 | never |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.90 | 0.05 ± 0.01 | 0.07 ± 0.02 | 800 | 950 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.99 | 0 ± 0 | 1234 ± 57 | never | 40 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("Capped by the safety cap, normalised (learning epochs / test trials): rc 0.60 3 / 1; rc 0.90 "
+                    "0 / 0; rc 0.99 0 / 0.\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Cost\n\n12345 environment steps."), std::string::npos);
+  // Neither Section 4.2 nor 4.3 was asked for: no table, no interval note, no CSV of theirs.
+  EXPECT_EQ(md.find("## Section 4.2"), std::string::npos);
+  EXPECT_EQ(md.find("## Section 4.3"), std::string::npos);
+  EXPECT_EQ(md.find("Intervals:"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "section4_2_table.csv"));
+  EXPECT_FALSE(fs::exists(out / "section4_3_density.csv"));
+  // The corridor's curves are written for 4.4 too: the one curve point given, rc as two decimals.
+  EXPECT_EQ(read_file(out / "section4_2_curves.csv"),
+            "rc,algorithm,epoch,path_length_mean,collisions_mean,collisions_ci95\n"
+            "0.60,satisficing,100,12.5,0.25,0.125\n");
+  EXPECT_EQ(read_file(out / "report.md"), md);
+}
+
+TEST(PaperReport, AMissingConfigurationIsNamed) {
+  const NoGnuplot no_gnuplot;
+  PaperResults no_rc09 = section_4_4();
+  no_rc09.corridor.erase(0.9);
+  EXPECT_EQ(test::input_error_of([&] { write_paper_report(no_rc09, kRoot.fresh("missing_rc")); }),
+            "<bench paper>: the sweep results lack Section 4.2's rc 0.90");
+  // An algorithm without worlds counts as missing too.
+  PaperResults empty = section_4_4();
+  empty.corridor[0.99][1].worlds.clear();
+  EXPECT_EQ(test::input_error_of([&] { write_paper_report(empty, kRoot.fresh("missing_worlds")); }),
+            "<bench paper>: the sweep results lack normalized_softmax at rc 0.99");
+}
+
+// A density's result: three worlds (path, collisions, convergence) and the capped epochs.
+AlgorithmResult density_result(Algorithm a, std::vector<std::array<double, 3>> worlds, std::uint64_t capped_epochs,
+                               std::uint64_t capped_trials) {
+  AlgorithmResult r;
+  r.algorithm = a;
+  for (const auto& [path, collisions, convergence] : worlds) {
+    WorldResult w;
+    w.steady_path_length = path;
+    w.steady_collisions = collisions;
+    w.convergence_epoch = static_cast<int>(convergence);
+    r.worlds.push_back(w);
+  }
+  r.capped_epochs = capped_epochs;
+  r.capped_test_trials = capped_trials;
+  return r;
+}
+
+// Section 4.3's results: the same worlds at every density and slip level (2 x 7 configurations).
+PaperResults section_4_3() {
+  PaperResults r;
+  r.scale.learners = 25;
+  r.scale.epochs = 300;
+  r.scale.sections = {"4.3"};
+  for (const double rc : {0.6, 0.99})
+    for (const int n : {5, 15, 25, 35, 45, 55, 65})
+      r.random_worlds[{rc, n}] = {
+          density_result(Algorithm::Satisficing, {{10, 1, 100}, {12, 2, 200}, {14, 3, 300}}, 1, 0),
+          density_result(Algorithm::Softmax, {{20, 0, 400}, {20, 0, -1}, {20, 0, -1}}, 2, 1)};
+  return r;
+}
+
+TEST(PaperReport, Section43TableAndDensityCsvByHand) {
+  const NoGnuplot no_gnuplot;
+  const fs::path out = kRoot.fresh("s43");
+  const std::string md = write_paper_report(section_4_3(), out);
+  // Satisficing: path {10, 12, 14} mean 12, sd sqrt(8 / 2) = 2; collisions {1, 2, 3} mean 2, sd 1; convergence
+  // {100, 200, 300} mean 200, sd 100, 3 worlds. Softmax: path 20, collisions 0, sd 0; convergence in 1 world: 400.
+  const std::string csv = read_file(out / "section4_3_density.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n', csv.find('\n') + 1) + 1),
+            "rc,obstacles,algorithm,path_length_mean,path_length_sd,collisions_mean,collisions_sd,"
+            "convergence_epoch_mean,convergence_epoch_sd,worlds_converged\n0.60,5,satisficing,12,2,2,1,200,100,3\n");
+  // A block of 7 densities per rc and algorithm: after 0.60 satisficing's seven rows come softmax's.
+  EXPECT_NE(csv.find("\n0.60,65,satisficing,12,2,2,1,200,100,3\n0.60,5,softmax,20,0,0,0,400,0,1\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 7);
+  // Softmax converged in 1 of 3 worlds (said); the ratio of the convergence means is 400 / 200 = 2.
+  EXPECT_NE(md.find("| 0.99 | 5 | 12 ± 2 | 20 ± 0 | 2 ± 1 | 0 ± 0 | 200 ± 100 | 400 ± 0 (1 worlds) | 2 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Mean convergence ratio softmax / satisficing over all densities and slip levels: 2 "),
+            std::string::npos);
+  // Capped, summed over the 14 configurations: satisficing 14 x 1 / 0, softmax 14 x 2 / 14 x 1.
+  EXPECT_NE(md.find("(learning epochs / test trials): satisficing 14 / 0; softmax 28 / 14.\n"), std::string::npos)
+      << md;
+  // 25 learners -> 25 / 10 = 2 a world; the interval note speaks of Section 4.3 only.
+  EXPECT_NE(md.find(", 2 learners per world in Section 4.3"), std::string::npos);
+  EXPECT_NE(md.find("Intervals: `a ± b` in the Section 4.3 table"), std::string::npos);
+  EXPECT_EQ(md.find("Figure 4"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "section4_2_curves.csv"));
+}
+
+TEST(PaperReport, WithoutGnuplotTheReportSaysSoAndDrawsNoPlots) {
+  const NoGnuplot no_gnuplot;
+  const fs::path out = kRoot.fresh("no_gnuplot");
+  // Section 4.3 has Figures 5-8 to plot, when gnuplot is found.
+  const std::string md = write_paper_report(section_4_3(), out);
+  const std::string note =
+      "\nNo PNG plots: gnuplot is not installed (`apt-get install gnuplot-nox`); the CSVs hold the data.\n";
+  ASSERT_GE(md.size(), note.size());
+  EXPECT_EQ(md.substr(md.size() - note.size()), note);
+  EXPECT_EQ(read_file(out / "report.md"), md);  // the note is in the file too
+  for (const auto& e : fs::directory_iterator(out)) {  // no plot, no gnuplot script
+    EXPECT_NE(e.path().extension(), ".png") << e.path();
+    EXPECT_NE(e.path().extension(), ".gp") << e.path();
+  }
+  EXPECT_TRUE(fs::exists(out / "section4_3_density.csv"));  // the data still stands
+}
+
+}  // namespace
+}  // namespace satsim::runner
