@@ -26,11 +26,11 @@ inline constexpr std::array kRoadFields{
 
 // [vehicles.lead] and [vehicles.ego].
 inline constexpr std::array kVehicleFields{
-    number("mass_kg", &car::VehicleParams::mass_kg, closed(100.0, 50000.0), "kg"),
+    number("mass_kg", &car::VehicleParams::mass_kg, closed(100.0, 40000.0), "kg"),
     number("drag_coefficient", &car::VehicleParams::drag_coefficient, closed(0.0, 2.0)),
     number("frontal_area_m2", &car::VehicleParams::frontal_area_m2, closed(0.1, 20.0), "m^2"),
     number("rolling_resistance", &car::VehicleParams::rolling_resistance, closed(0.0, 0.1)),
-    number("length_m", &car::VehicleParams::length_m, closed(1.0, 20.0), "m"),
+    number("length_m", &car::VehicleParams::length_m, closed(3.0, 20.0), "m"),  // above the 2.8 m wheelbase
     number("tyre_friction", &car::VehicleParams::tyre_friction, closed(0.1, 2.0)),
 };
 
@@ -44,7 +44,7 @@ inline constexpr std::array kRandomBrakingFields{
     number("interval_min_s", &car::RandomBrakingParams::interval_min_s, above(0.0), "s"),
     number("interval_max_s", &car::RandomBrakingParams::interval_max_s, above(0.0), "s"),
     number("decel_min_mps2", &car::RandomBrakingParams::decel_min_mps2, above(0.0), "m/s^2"),
-    number("decel_max_mps2", &car::RandomBrakingParams::decel_max_mps2, open_closed(0.0, 12.0), "m/s^2"),
+    number("decel_max_mps2", &car::RandomBrakingParams::decel_max_mps2, open_closed(0.0, 10.0), "m/s^2"),
     number("duration_min_s", &car::RandomBrakingParams::duration_min_s, above(0.0), "s"),
     number("duration_max_s", &car::RandomBrakingParams::duration_max_s, above(0.0), "s"),
     number("recovery_accel_mps2", &car::RandomBrakingParams::recovery_accel_mps2, open_closed(0.0, 10.0), "m/s^2"),
@@ -61,9 +61,9 @@ inline constexpr std::array kSinusoidFields{
 inline constexpr std::array kStopAndGoFields{
     number("high_speed_mps", &car::StopAndGoParams::high_speed_mps, closed(0.0, 60.0), "m/s"),
     number("low_speed_mps", &car::StopAndGoParams::low_speed_mps, closed(0.0, 60.0), "m/s"),
-    number("cruise_s", &car::StopAndGoParams::cruise_s, at_least(0.0), "s"),
+    number("cruise_s", &car::StopAndGoParams::cruise_s, above(0.0), "s"),
     number("stop_s", &car::StopAndGoParams::stop_s, at_least(0.0), "s"),
-    number("decel_mps2", &car::StopAndGoParams::decel_mps2, open_closed(0.0, 12.0), "m/s^2"),
+    number("decel_mps2", &car::StopAndGoParams::decel_mps2, open_closed(0.0, 10.0), "m/s^2"),
     number("accel_mps2", &car::StopAndGoParams::accel_mps2, open_closed(0.0, 10.0), "m/s^2"),
     number("horizon_s", &car::StopAndGoParams::horizon_s, above(0.0), "s"),
 };

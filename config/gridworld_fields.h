@@ -45,7 +45,7 @@ inline constexpr std::array kGridRewardFields{
 inline constexpr std::array kGridLearnerFields{
     number("gamma", &learner::LearnerParams::gamma, closed(0.0, 1.0)),
     number("tremble_H", &learner::LearnerParams::tremble_H, at_least(0.0)),
-    number("tremble_decay", &learner::LearnerParams::tremble_decay, closed(0.0, 1.0)),
+    number("tremble_decay", &learner::LearnerParams::tremble_decay, open_closed(0.0, 1.0)),
     number("caution_q", &learner::LearnerParams::caution_q, above(0.0)),
     number("greedy_probability", &learner::LearnerParams::greedy_probability, open_closed(0.0, 1.0), "probability"),
     number("temperature", &learner::LearnerParams::temperature, above(0.0)),

@@ -10,6 +10,8 @@ satsim_add_test(sim_test
     sensors_test.cpp
     idm_test.cpp
     driver_test.cpp
+    driver_synthetic_test.cpp
+    driver_scripted_test.cpp
     distraction_test.cpp
     population_test.cpp
     comfort_test.cpp
