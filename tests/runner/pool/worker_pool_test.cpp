@@ -8,7 +8,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -16,33 +15,12 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/flag.h"
+
 namespace satsim::runner {
 namespace {
 
-// A flag one job raises and another waits for (at most a minute: a safety net, not a timing).
-class Flag {
- public:
-  void raise() {
-    {
-      std::lock_guard lock(m_);
-      up_ = true;
-    }
-    cv_.notify_all();
-  }
-  bool wait() {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::minutes(1), [&] { return up_; });
-  }
-  bool up() {
-    std::lock_guard lock(m_);
-    return up_;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool up_ = false;
-};
+using test::Flag;
 
 TEST(WorkerPool, EveryJobRunsExactlyOnceOnAnyThreadCount) {
   for (int threads : {1, 2, 4}) {

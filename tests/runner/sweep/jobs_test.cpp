@@ -3,17 +3,16 @@
 // every run done. The pool's own rules are tested in worker_pool_test.cpp.
 #include "runner/sweep/jobs.h"
 
-#include "runner/pool/worker_pool.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "runner/pool/worker_pool.h"
+#include "tests/support/flag.h"
 
 namespace satsim::runner {
 namespace {
@@ -36,26 +35,7 @@ TEST(SweepJobs, EveryJobRunsOnceWithItsShareOfThreads) {
   EXPECT_EQ(per_job_seen.load(), 4);  // 2 workers share 8 threads
 }
 
-// A flag one job raises and another waits for (at most a minute: a safety net, not a timing).
-class Flag {
- public:
-  void raise() {
-    {
-      std::lock_guard lock(m_);
-      up_ = true;
-    }
-    cv_.notify_all();
-  }
-  bool wait() {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::minutes(1), [&] { return up_; });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool up_ = false;
-};
+using test::Flag;
 
 // 2 runs on 2 threads, one thread each. Run 0 ends at once; run 1's inner loop has one
 // thread of its own and two jobs that each wait for the other to start, so it can end only
