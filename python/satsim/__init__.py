@@ -4,7 +4,7 @@ Environments with the Gymnasium API shape (no gymnasium needed): ``GridWorldEnv`
 Learners: ``SatisficingLearner``, ``QLearner``, ``NormalizedSoftmaxLearner``; the runner's pedal
 behaviour policy ``TryEveryActionFirst``.
 Whole experiments: ``run`` and ``validate`` (what ``satsim run`` / ``satsim validate`` do).
-Spaces: ``Discrete``, ``Box``. Streams: ``Rng``, ``learner_seed``, ``derive_named_seed``.
+Pictures: ``write_png`` (an env's ``render()`` array to a PNG file). Spaces: ``Discrete``, ``Box``. Streams: ``Rng``, ``learner_seed``, ``derive_named_seed``.
 Errors: ``InputError`` (a ValueError carrying the tool's located one-line message),
 ``NumericalError``, ``ResetNeeded``. ``satsim.gymnasium_compat`` subclasses gymnasium.Env when
 gymnasium is installed. See the README's "Python" section.
@@ -22,6 +22,7 @@ from ._satsim import (  # noqa: F401  (the compiled part)
     TryEveryActionFirst,
     derive_named_seed,
     learner_seed,
+    write_png,
 )
 from .spaces import Box, Discrete, Space  # noqa: F401
 from .gridworld import GridWorldEnv  # noqa: F401
@@ -32,5 +33,5 @@ from .experiment import run, validate  # noqa: F401
 __all__ = [
     "Box", "Discrete", "GridWorldEnv", "InputError", "NormalizedSoftmaxLearner", "NumericalError",
     "PedalEnv", "QLearner", "ResetNeeded", "Rng", "SatisficingLearner", "Space", "TryEveryActionFirst",
-    "derive_named_seed", "learner_seed", "load_learner", "run", "validate", "__version__",
+    "derive_named_seed", "learner_seed", "load_learner", "run", "validate", "write_png", "__version__",
 ]

@@ -25,6 +25,7 @@ void register_learners(pybind11::module_& m);   // SatisficingLearner, QLearner,
                                                 // TryEveryActionFirst
 void register_pedal(pybind11::module_& m);      // _PedalEnvCore (PedalEnv's C++ half)
 void register_run(pybind11::module_& m);        // run, validate
+void register_images(pybind11::module_& m);     // write_png
 
 // Python exception classes made by register_errors.
 pybind11::handle reset_needed_type();
@@ -40,7 +41,7 @@ long action_from_python(pybind11::handle action, long num_actions, const std::st
                         const std::string& meaning);
 
 // A rendered picture as the (height, width, 3) uint8 RGB array of an env's render()
-// (image_array.cpp): the alpha channel dropped.
+// (image_array.cpp, with write_png, its way back to a file): the alpha channel dropped.
 pybind11::array_t<std::uint8_t> rgb_array(const render::Image& image);
 
 // The learner.* keys of a scenario as a dict of learner keyword arguments (learner_binding.cpp).

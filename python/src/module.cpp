@@ -14,4 +14,5 @@ PYBIND11_MODULE(_satsim, m) {
   satsim::python::register_learners(m);
   satsim::python::register_pedal(m);
   satsim::python::register_run(m);
+  satsim::python::register_images(m);
 }
