@@ -3,7 +3,7 @@ satsim_add_test(runner_test SOURCES stats/statistics_test.cpp gridworld/experime
 target_sources(runner_test PRIVATE stats/wilcoxon_test.cpp following/experiment_test.cpp
                following/training_test.cpp)
 # Pictures of runs: gridworld policy/value maps, car-following episode snapshots.
-target_sources(runner_test PRIVATE gridworld/pictures_test.cpp gridworld/figures_test.cpp following/episode_pictures_test.cpp
+target_sources(runner_test PRIVATE gridworld/pictures_test.cpp gridworld/replay_test.cpp gridworld/figures_test.cpp following/episode_pictures_test.cpp
   following/figures_test.cpp)
 target_link_libraries(runner_test PRIVATE satsim_render)
 # `satsim render` end to end on the logs in tests/data (exit codes 0 and 2, nothing written on a bad log).

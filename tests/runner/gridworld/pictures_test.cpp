@@ -14,6 +14,7 @@
 #include "runner/gridworld/outputs.h"
 #include "runner/gridworld/replay.h"
 #include "sim/gridworld/grid_map.h"
+#include "tests/runner/gridworld/figure1_tables.h"
 
 namespace satsim::runner {
 namespace {
@@ -28,8 +29,6 @@ config::GridScenario figure1(const std::vector<config::Override>& extra = {}) {
       config::load_scenario(kSource / "scenarios/gridworld/figure1.toml", ov).spec);
 }
 
-grid::GridMap figure1_map() { return grid::load_map(kSource / "scenarios/maps/figure1.txt"); }
-
 // PNG bytes -> pixels, through a file because render::read_png reads files.
 render::PngFile decode(const std::string& png) {
   const std::filesystem::path p =
@@ -38,59 +37,6 @@ render::PngFile decode(const std::string& png) {
   render::PngFile f = render::read_png(p);
   std::filesystem::remove(p);
   return f;
-}
-
-// Q tables of the figure1 world whose greedy action follows the shortest path
-// S(0,0) E E E N E E to G(5,1), and East everywhere else.
-learner::Tables shortest_path_q(const grid::GridMap& map) {
-  learner::Tables t(map.num_cells(), 4, learner::TableKind::Q, 0.0);
-  for (std::uint32_t s = 0; s < map.num_cells(); ++s) t.q(s, grid::East) = 1.0;
-  t.q(map.index(3, 0), grid::East) = 0.0;
-  t.q(map.index(3, 0), grid::North) = 1.0;
-  return t;
-}
-
-TEST(GridworldReplay, FollowsTheGreedyPathCellByCell) {
-  const grid::GridWorld world(figure1_map(), 1.0);
-  const learner::Tables q = shortest_path_q(world.map());
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 100, 1);
-  const grid::GridMap& m = world.map();
-  const std::vector<std::uint32_t> expected = {m.index(0, 0), m.index(1, 0), m.index(2, 0), m.index(3, 0),
-                                               m.index(3, 1), m.index(4, 1), m.index(5, 1)};
-  EXPECT_EQ(t.cells, expected);
-  EXPECT_EQ(t.steps, 6);
-  EXPECT_EQ(t.collisions, 0);
-  EXPECT_TRUE(t.reached);
-}
-
-TEST(GridworldReplay, StopsAtTheCapAndCountsCollisions) {
-  const grid::GridWorld world(figure1_map(), 1.0);
-  learner::Tables q = shortest_path_q(world.map());
-  q.q(world.start_state(), grid::West) = 2.0;  // into the border, forever
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 3, 1);
-  EXPECT_EQ(t.cells, std::vector<std::uint32_t>(4, world.start_state()));
-  EXPECT_EQ(t.steps, 3);
-  EXPECT_EQ(t.collisions, 3);
-  EXPECT_FALSE(t.reached);
-}
-
-TEST(GridworldReplay, ListsTheHazardCellBeforeTheReturnToStart) {
-  // Bottom row S H G under an open row. East from S enters the hazard and goes back to S.
-  const grid::GridWorld world(grid::parse_map("...\nSHG\n", "inline"), 1.0);
-  learner::Tables q(6, 4, learner::TableKind::Q, 0.0);
-  q.q(0, grid::East) = 1.0;
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 2, 1);
-  EXPECT_EQ(t.cells, (std::vector<std::uint32_t>{0, 1, 0, 1, 0}));
-  EXPECT_EQ(t.hazards, 2);
-  EXPECT_FALSE(t.reached);
-}
-
-TEST(GridworldReplay, RejectsTablesOfAnotherShape) {
-  const grid::GridWorld world(figure1_map(), 1.0);
-  const learner::Tables small(3, 4, learner::TableKind::Q, 0.0);
-  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, small, {}, world, 10, 1), std::invalid_argument);
-  const learner::Tables gl(world.num_states(), 4, learner::TableKind::GainLoss, 0.0);
-  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, gl, {}, world, 10, 1), std::invalid_argument);
 }
 
 TEST(GridworldPictures, WorldPictureHasNorthAtTheTop) {
