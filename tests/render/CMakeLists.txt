@@ -5,6 +5,7 @@ satsim_add_test(render_test
     camera_test.cpp
     golden.cpp
     png_io_test.cpp
+    image_test.cpp
     font_atlas_test.cpp
     renderer_test.cpp
     car_scene_test.cpp

@@ -48,15 +48,5 @@ TEST(PngIo, ReadingAMissingFileNamesIt) {
   }
 }
 
-TEST(Image, AreaResizeAveragesBlocks) {
-  Image im(4, 2, {0, 0, 0, 255});
-  im.set(0, 0, {255, 0, 0, 255});
-  im.set(1, 0, {255, 0, 0, 255});
-  im.set(0, 1, {255, 0, 0, 255});
-  const Image half = resize_area(im, 2, 1);
-  EXPECT_EQ(half.at(0, 0), (Rgba8{191, 0, 0, 255}));  // (3*255 + 2) / 4
-  EXPECT_EQ(half.at(1, 0), (Rgba8{0, 0, 0, 255}));
-}
-
 }  // namespace
 }  // namespace satsim::render

@@ -2,6 +2,7 @@
 satsim_add_test(sim_test
   SOURCES
     powertrain_test.cpp
+    vehicle_params_test.cpp
     road_world_test.cpp
     lead_profile_test.cpp
     lead_controller_test.cpp

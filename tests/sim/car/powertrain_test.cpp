@@ -76,14 +76,7 @@ TEST(Powertrain, ValidationNamesTheField) {
   p.gear_ratios_radpm[2] = 30.0;
   EXPECT_EQ(invalid_message([&] { validate(p); }),
             "powertrain.gear_ratios_radpm[2]: must be below the previous gear's");
-  VehicleParams v;
-  v.mass_kg = -1.0;
-  EXPECT_EQ(invalid_message([&] { validate(v, "ego."); }), "ego.mass_kg: must be in [100, 40000]");
-  v = VehicleParams{};
-  v.powertrain.max_brake_decel_mps2 = 0.0;
-  EXPECT_EQ(invalid_message([&] { validate(v, "lead."); }),
-            "lead.powertrain.max_brake_decel_mps2: must be in (0, 12]");
-  EXPECT_NO_THROW(validate(VehicleParams{}));
+  EXPECT_NO_THROW(validate(PowertrainParams{}));
 }
 
 }  // namespace
