@@ -15,6 +15,7 @@
 // (a log-sum-exp of linear functions), so Newton's method from beta = 0 climbs to the root
 // monotonically, without overshoot, in a few steps.
 
+#include <array>
 #include <span>
 
 #include "core/rng.h"
@@ -25,20 +26,34 @@ namespace satsim::learner {
 // Fixed-temperature probabilities; temperature > 0.
 ActionValues boltzmann_probabilities(std::span<const double> values, double temperature);
 
-// beta with which the greedy actions' total Boltzmann probability is greedy_probability;
-// 0 when the distribution is uniform (p <= m/n), +infinity when p = 1.
-double greedy_inverse_temperature(std::span<const double> values, double greedy_probability);
-
-// The greedy-probability softmax distribution described above.
-ActionValues greedy_softmax_probabilities(std::span<const double> values, double greedy_probability);
-
 // One draw from boltzmann_probabilities, using exactly one rng.uniform01().
 ActionId sample_boltzmann(std::span<const double> values, double temperature, Rng& rng);
 
-// One draw from greedy_softmax_probabilities, using exactly one rng.uniform01(). The
-// temperature is solved only when the draw falls outside the greedy share (1 - p of the
-// time), which keeps the common step cheap.
-ActionId sample_greedy_softmax(std::span<const double> values, double greedy_probability, Rng& rng);
+// The greedy-probability softmax described above for one greedy probability p. It holds
+// the logarithms the temperature solve needs that depend only on p and on how many actions
+// are greedy, so a learner's step computes them once per run rather than per solve.
+class GreedySoftmax {
+ public:
+  explicit GreedySoftmax(double greedy_probability);
+
+  double greedy_probability() const { return p_; }
+
+  // beta with which the greedy actions' total Boltzmann probability is p; 0 when the
+  // distribution is uniform (p <= m/n), +infinity when p = 1.
+  double inverse_temperature(std::span<const double> values) const;
+
+  ActionValues probabilities(std::span<const double> values) const;
+
+  // One draw from probabilities(values), using exactly one rng.uniform01(). The
+  // temperature is solved only when the draw falls outside the greedy share (1 - p of the
+  // time) and more than one action is not greedy, which keeps the common step cheap.
+  ActionId sample(std::span<const double> values, Rng& rng) const;
+
+ private:
+  double p_;
+  // log(m (1 - p) / p) for m greedy actions and log(k) for k non-greedy ones, 1 <= m, k <= kMaxActions.
+  std::array<double, kMaxActions + 1> log_target_{}, log_count_{};
+};
 
 // Number of actions with probability >= threshold (the "exploration set size" of a
 // stochastic policy; the learners use threshold 0.01).

@@ -24,6 +24,7 @@ NormalizedSoftmaxLearner::NormalizedSoftmaxLearner(std::uint32_t num_states, std
                                                    const LearnerParams& params, Algorithm exploration)
     : params_(validated(params)),
       exploration_(checked_exploration(exploration)),
+      softmax_(params_.greedy_probability),
       tables_(gain_loss_tables(num_states, num_actions, params_)),
       step_(gain_loss_step(params_, 0)) {}
 
@@ -40,7 +41,7 @@ ActionId NormalizedSoftmaxLearner::explore(StateId s, Rng& rng) {
   const ActionValues m = margins(s);
   const std::span<const double> row{m.data(), num_actions()};
   if (exploration_ == Algorithm::NormalizedBoltzmann) return sample_boltzmann(row, params_.temperature, rng);
-  return sample_greedy_softmax(row, params_.greedy_probability, rng);
+  return softmax_.sample(row, rng);
 }
 
 void NormalizedSoftmaxLearner::update(StateId s, ActionId a, double reward, StateId next, bool next_is_terminal,
@@ -63,7 +64,7 @@ ActionValues NormalizedSoftmaxLearner::behaviour_probabilities(StateId s) const 
   const ActionValues m = margins(s);
   const std::span<const double> row{m.data(), num_actions()};
   if (exploration_ == Algorithm::NormalizedBoltzmann) return boltzmann_probabilities(row, params_.temperature);
-  return greedy_softmax_probabilities(row, params_.greedy_probability);
+  return softmax_.probabilities(row);
 }
 
 std::uint32_t NormalizedSoftmaxLearner::exploration_set_size(StateId s) const {

@@ -17,6 +17,7 @@
 
 #include "core/rng.h"
 #include "learner/algorithm.h"
+#include "learner/boltzmann.h"
 #include "learner/gain_loss_update.h"
 #include "learner/learner_params.h"
 #include "learner/satisficing_sets.h"
@@ -62,6 +63,7 @@ class NormalizedSoftmaxLearner {
  private:
   LearnerParams params_;
   Algorithm exploration_;
+  GreedySoftmax softmax_;  // the Softmax rule at params_.greedy_probability
   Tables tables_;
   GainLossStep step_;  // alpha_t, H_t of the current epoch
 };

@@ -25,6 +25,7 @@ QLearner::QLearner(std::uint32_t num_states, std::uint32_t num_actions, const Le
                    Algorithm exploration)
     : params_(validated(params)),
       exploration_(checked_exploration(exploration)),
+      softmax_(params_.greedy_probability),
       tables_(num_states, num_actions, TableKind::Q, params_.q_initial_value),
       alpha_(params_.alpha.at(0)) {}
 
@@ -32,7 +33,7 @@ void QLearner::begin_epoch(std::uint64_t epoch) { alpha_ = params_.alpha.at(epoc
 
 ActionMask QLearner::greedy_actions(StateId s) const {
   const auto row = tables_.q_row(s);
-  const double best = *std::max_element(row.begin(), row.end());
+  const double best = row_max(row);
   ActionMask mask = 0;
   for (std::size_t a = 0; a < row.size(); ++a)  // branch-free: ties are data-dependent
     mask |= static_cast<ActionMask>(row[a] == best) << a;
@@ -48,7 +49,7 @@ ActionId QLearner::test_action(StateId s, Rng& rng) const {
 ActionId QLearner::explore(StateId s, Rng& rng) {
   switch (exploration_) {
     case Algorithm::Softmax:
-      return sample_greedy_softmax(tables_.q_row(s), params_.greedy_probability, rng);
+      return softmax_.sample(tables_.q_row(s), rng);
     case Algorithm::Boltzmann:
       return sample_boltzmann(tables_.q_row(s), params_.temperature, rng);
     case Algorithm::EpsilonGreedy:
@@ -63,7 +64,7 @@ void QLearner::update(StateId s, ActionId a, double reward, StateId next, bool n
   double future = 0.0;
   if (!next_is_terminal) {
     const auto row = tables_.q_row(next);
-    future = *std::max_element(row.begin(), row.end());
+    future = row_max(row);
   }
   double& q = tables_.q(s, a);
   q = flush_tiny((1.0 - alpha_) * q + alpha_ * (reward + params_.gamma * future));
@@ -73,7 +74,7 @@ ActionValues QLearner::behaviour_probabilities(StateId s) const {
   const std::uint32_t n = num_actions();
   switch (exploration_) {
     case Algorithm::Softmax:
-      return greedy_softmax_probabilities(tables_.q_row(s), params_.greedy_probability);
+      return softmax_.probabilities(tables_.q_row(s));
     case Algorithm::Boltzmann:
       return boltzmann_probabilities(tables_.q_row(s), params_.temperature);
     default: {

@@ -15,6 +15,7 @@
 
 #include "core/rng.h"
 #include "learner/algorithm.h"
+#include "learner/boltzmann.h"
 #include "learner/learner_params.h"
 #include "learner/tables.h"
 #include "learner/types.h"
@@ -58,6 +59,7 @@ class QLearner {
  private:
   LearnerParams params_;
   Algorithm exploration_;
+  GreedySoftmax softmax_;  // the Softmax rule at params_.greedy_probability
   Tables tables_;
   double alpha_;
 };

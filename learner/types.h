@@ -2,10 +2,12 @@
 // Vocabulary shared by every learner: state and action ids, action sets as bitmasks,
 // and the flush-to-zero rule that keeps tables out of subnormal numbers.
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <span>
 
 namespace satsim::learner {
 
@@ -38,6 +40,17 @@ constexpr std::uint32_t set_size(ActionMask mask) {
 constexpr ActionId nth_member(ActionMask mask, std::uint32_t k) {
   for (; k > 0; --k) mask &= mask - 1u;  // drop the lowest member k times
   return static_cast<ActionId>(std::countr_zero(mask));
+}
+
+// The largest value of a row (non-empty, no NaN). On a 4-entry row (the gridworld's) it is
+// a pairwise reduction, whose two levels of max are half the dependent chain of a running
+// maximum; the value is the same either way, as max is exact and both keep the leftmost of
+// equal entries (so even the sign of a zero is the same).
+inline double row_max(std::span<const double> row) {
+  if (row.size() == 4) return std::max(std::max(row[0], row[1]), std::max(row[2], row[3]));
+  double best = row[0];
+  for (std::size_t a = 1; a < row.size(); ++a) best = std::max(best, row[a]);
+  return best;
 }
 
 // Values below this magnitude are stored as exactly 0. Without it, L decays

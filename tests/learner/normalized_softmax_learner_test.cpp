@@ -30,7 +30,7 @@ TEST(NormalizedSoftmaxLearner, TwoActionsGreedyMarginGetsTheGreedyProbability) {
   const ActionValues m = learner.margins(0);
   EXPECT_EQ(m[0], 0.5);
   EXPECT_EQ(m[1], -0.5);
-  EXPECT_NEAR(greedy_inverse_temperature({m.data(), 2}, 0.925), std::log(37.0 / 3.0), 1e-12);
+  EXPECT_NEAR(GreedySoftmax(0.925).inverse_temperature({m.data(), 2}), std::log(37.0 / 3.0), 1e-12);
   const ActionValues p = learner.behaviour_probabilities(0);
   EXPECT_NEAR(p[0], 0.925, 1e-12);
   EXPECT_NEAR(p[1], 0.075, 1e-12);
@@ -48,7 +48,7 @@ TEST(NormalizedSoftmaxLearner, ThreeActionsTemperatureSolvedPerState) {
   // so x = (7/sqrt(37) - 1)/2 = 0.075396, beta = -4 ln x = 10.340 (tau 0.0967), and
   // P = (0.925, 0.925 x, 0.925 x^2) = (0.925, 0.069742, 0.005258).
   const ActionValues m = learner.margins(0);
-  EXPECT_NEAR(greedy_inverse_temperature({m.data(), 3}, 0.925), 10.339980053780655, 1e-9);
+  EXPECT_NEAR(GreedySoftmax(0.925).inverse_temperature({m.data(), 3}), 10.339980053780655, 1e-9);
   const ActionValues p = learner.behaviour_probabilities(0);
   EXPECT_NEAR(p[0], 0.925, 1e-12);
   EXPECT_NEAR(p[1], 0.06974172140109423, 1e-12);
