@@ -51,6 +51,9 @@ target_sources(runner_test PRIVATE following/env_test.cpp following/metrics_test
 target_sources(runner_test PRIVATE output/made_by_test.cpp following/recorder_test.cpp)
 # A gridworld run's files (runner/gridworld/outputs.h): curve.csv and summary.json by hand, the tables' names and seeds.
 target_sources(runner_test PRIVATE gridworld/outputs_test.cpp)
+# A car-following run's files (runner/following/outputs.h) on a result made by hand: summary.json's pooling and
+# margins, policy.csv's rows, policy.txt's picture, which files are written.
+target_sources(runner_test PRIVATE following/outputs_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp
