@@ -54,6 +54,8 @@ target_sources(runner_test PRIVATE gridworld/outputs_test.cpp)
 # A car-following run's files (runner/following/outputs.h) on a result made by hand: summary.json's pooling and
 # margins, policy.csv's rows, policy.txt's picture, which files are written.
 target_sources(runner_test PRIVATE following/outputs_test.cpp)
+# report.md of either mode (runner/gridworld/report.h, runner/following/report.h), whole pages by hand.
+target_sources(runner_test PRIVATE gridworld/report_test.cpp following/report_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp
