@@ -56,6 +56,9 @@ target_sources(runner_test PRIVATE gridworld/outputs_test.cpp)
 target_sources(runner_test PRIVATE following/outputs_test.cpp)
 # report.md of either mode (runner/gridworld/report.h, runner/following/report.h), whole pages by hand.
 target_sources(runner_test PRIVATE gridworld/report_test.cpp following/report_test.cpp)
+# `satsim run` of either mode in process (runner/gridworld/run.h, runner/following/run.h): the folder, the printed
+# lines, a resumed or refused checkpoint, what a checkpoint is said to hold.
+target_sources(runner_test PRIVATE gridworld/run_test.cpp following/run_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp
