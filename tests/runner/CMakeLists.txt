@@ -59,6 +59,8 @@ target_sources(runner_test PRIVATE gridworld/report_test.cpp following/report_te
 # `satsim run` of either mode in process (runner/gridworld/run.h, runner/following/run.h): the folder, the printed
 # lines, a resumed or refused checkpoint, what a checkpoint is said to hold.
 target_sources(runner_test PRIVATE gridworld/run_test.cpp following/run_test.cpp)
+# A run request's fields in either mode's options (runner/output/run_request.h).
+target_sources(runner_test PRIVATE output/run_request_test.cpp)
 target_link_libraries(runner_test PRIVATE nlohmann_json::nlohmann_json)
 # Checkpoints and --resume (runner/checkpoint/file.h): file format, both modes stopped and resumed in process.
 satsim_add_test(checkpoint_test SOURCES checkpoint/file_test.cpp gridworld/checkpoint_test.cpp
