@@ -32,6 +32,8 @@ target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
 target_sources(sweep_test PRIVATE sweep/runs_test.cpp)
 # By hand: the gridworld sweep's merge (runner/sweep/gridworld_merge.h), the bench paper report (runner/paper/report.h).
 target_sources(sweep_test PRIVATE sweep/gridworld_merge_test.cpp paper/report_test.cpp)
+# A gridworld sweep run's results read back from files written by hand (runner/sweep/gridworld_results.h).
+target_sources(sweep_test PRIVATE sweep/gridworld_results_test.cpp)
 add_test(NAME satsim_bench_paper_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/data/bench_paper_cli_test.sh $<TARGET_FILE:satsim>
           ${CMAKE_CURRENT_BINARY_DIR}/bench_paper_cli)
