@@ -22,3 +22,5 @@ satsim_add_test(sim_test
     finite_check_test.cpp
     pedal_env_test.cpp
   LIBS satsim_car)
+# The log row's columns (sim/car/step_record.h): each names its field, in order; a default row.
+target_sources(sim_test PRIVATE step_record_test.cpp)
