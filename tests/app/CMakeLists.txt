@@ -9,3 +9,6 @@ add_test(NAME satsim_help_cli
 add_test(NAME satsim_progress_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/progress_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/progress_cli)
+# Where the tool finds its scenarios (app/data_dir.h): its source built into the test, as the tool has no library of it.
+target_sources(app_test PRIVATE data_dir_test.cpp ${PROJECT_SOURCE_DIR}/app/data_dir.cpp)
+target_link_libraries(app_test PRIVATE satsim_core)
