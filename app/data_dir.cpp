@@ -22,7 +22,10 @@ std::filesystem::path scenario_data_dir(const std::string& data_dir_flag) {
     if (holds(s)) return s;
     throw InputError({"<command line>", 0, 0}, "SATSIM_DATA_DIR", std::string(env) + " holds no scenarios/ folder");
   }
-  if (const char* env = std::getenv("SATSIM_SCENARIO_DIR"); env != nullptr && *env != '\0') return fs::path(env);
+  if (const char* env = std::getenv("SATSIM_SCENARIO_DIR"); env != nullptr && *env != '\0') {
+    if (holds(env)) return fs::path(env);
+    throw InputError({"<command line>", 0, 0}, "SATSIM_SCENARIO_DIR", std::string(env) + " is not a folder");
+  }
   std::vector<fs::path> tried;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {

@@ -83,6 +83,11 @@ TEST_F(DataDir, AnEmptyVariableIsNotSet) {
   EXPECT_EQ(scenario_data_dir(""), here_ / "c" / "scenarios");  // the scenarios/ folder itself
 }
 
+TEST_F(DataDir, SatsimScenarioDirMustBeAFolder) {
+  ::setenv("SATSIM_SCENARIO_DIR", (here_ / "missing").c_str(), 1);
+  EXPECT_EQ(error_of(""), "<command line>: SATSIM_SCENARIO_DIR: " + (here_ / "missing").string() + " is not a folder");
+}
+
 TEST_F(DataDir, TheCurrentFolderWhenItHoldsScenarioSweeps) {
   // Only when nothing beside the executable holds them (the test binary has no share/ beside it).
   const fs::path exe = fs::read_symlink("/proc/self/exe");
