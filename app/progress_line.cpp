@@ -80,7 +80,8 @@ ProgressLine ProgressLine::on_stderr(ProgressMode mode) {
       });
 }
 
-void ProgressLine::show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s) {
+void ProgressLine::show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s,
+                        const std::string& note) {
   if (!enabled_ || finished_) return;
   const double now = clock_();
   if (!started_) {
@@ -97,8 +98,9 @@ void ProgressLine::show(std::size_t done, std::size_t total, const std::string& 
   const double rate = elapsed > 0 ? static_cast<double>(gained) / elapsed : 0;  // per second
   if (!eta_s && gained > 0) eta_s = static_cast<double>(total - done) / rate;
   char buf[256];
+  const std::string counted = note.empty() ? unit : unit + " " + note;
   std::snprintf(buf, sizeof buf, "%s  %zu/%zu %s  %5.1f%%  %.3g %s/min  elapsed %s  eta %s", terminal_ ? "\r" : "",
-                done, total, unit.c_str(), total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
+                done, total, counted.c_str(), total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
                 rate * 60, unit.c_str(), format_duration(elapsed).c_str(),
                 last ? "0s" : eta_s ? format_duration(*eta_s).c_str() : "?");
   sink_(std::string(buf) + (terminal_ && !last ? "   " : "\n"));

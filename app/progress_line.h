@@ -55,9 +55,10 @@ class ProgressLine {
   static ProgressLine on_stderr(ProgressMode mode);
 
   bool enabled() const { return enabled_; }
-  // Shows `done` of `total` `unit`s ("learners"); without `eta_s`, the ETA is from the
-  // mean rate since the first call.
-  void show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s = std::nullopt);
+  // Shows `done` of `total` `unit`s ("learners"), then `note` ("(1/4 runs)") beside the
+  // count but not in the rate; without `eta_s`, the ETA is from the mean rate since the first call.
+  void show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s = std::nullopt,
+            const std::string& note = "");
 
  private:
   bool enabled_, terminal_;

@@ -82,10 +82,10 @@ std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMo
   auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
   if (!line->enabled()) return {};
   return [line](const runner::SweepProgress& p) {
-    const std::string runs = std::to_string(p.done) + "/" + std::to_string(p.pending) + " runs";
+    const std::string runs = "(" + std::to_string(p.done) + "/" + std::to_string(p.pending) + " runs)";
     if (p.learners_total > 0)  // within a run too: a gridworld sweep counts learners
-      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners (" + runs + ")",
-                 p.eta_s);
+      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners", p.eta_s,
+                 runs);
     else
       line->show(p.done, p.pending, "runs");
   };

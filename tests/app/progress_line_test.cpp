@@ -53,6 +53,16 @@ TEST(ProgressLine, OnATerminalEveryCallRewritesTheLine) {
             "\r  1/4 runs   25.0%  30 runs/min  elapsed 2s  eta 9s   ");
 }
 
+TEST(ProgressLine, ANoteStandsBesideTheCountNotInTheRate) {
+  Harness h(ProgressMode::Auto, true);
+  h.line.show(0, 40, "learners", std::nullopt, "(0/4 runs)");
+  h.now = 10;
+  h.line.show(20, 40, "learners", 10.0, "(1/4 runs)");  // a sweep's line: 20 learners in 10 s
+  EXPECT_EQ(h.text,
+            "\r  0/40 learners (0/4 runs)    0.0%  0 learners/min  elapsed 0s  eta ?   "
+            "\r  20/40 learners (1/4 runs)   50.0%  120 learners/min  elapsed 10s  eta 10s   ");
+}
+
 TEST(LearnerEta, WeightsTheLearnersLeftByEachAlgorithmsMeasuredCost) {
   // 3 algorithms of 4 learners. The first costs 1 s per learner, the second 5 s.
   LearnerEta eta(3, 4);
