@@ -2,6 +2,7 @@
 // Folders for tests that write files. Test binaries run in parallel (ctest -j), so every
 // name carries the process id.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,7 +20,8 @@ inline std::filesystem::path fresh_dir(const std::string& prefix, const std::str
 }
 
 // One folder for all of a test binary's files, removed when the binary exits; fresh(name)
-// is an emptied folder inside it (not created).
+// is an emptied folder inside it (not created), fresh_for_test() the one named after the
+// running test (not created either, in the root, which is).
 class ScratchRoot {
  public:
   explicit ScratchRoot(const std::string& prefix)
@@ -36,6 +38,10 @@ class ScratchRoot {
     const auto dir = path_ / name;
     std::filesystem::remove_all(dir);
     return dir;
+  }
+  std::filesystem::path fresh_for_test() const {
+    std::filesystem::create_directories(path_);
+    return fresh(::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
 
  private:

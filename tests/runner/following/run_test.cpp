@@ -25,11 +25,6 @@ namespace fs = std::filesystem;
 
 const test::ScratchRoot kRoot("satsim_following_run");
 
-fs::path out_dir() {
-  fs::create_directories(kRoot.path());
-  return kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name());
-}
-
 std::string run(const config::FollowingScenario& s, const fs::path& out) {
   RunRequest request;
   request.out_dir = out;
@@ -38,7 +33,7 @@ std::string run(const config::FollowingScenario& s, const fs::path& out) {
 }
 
 TEST(FollowingRunScenario, TrainingOnlyPrintsTheTrainingLineFromTheSummarysNumbers) {
-  const fs::path out = out_dir();
+  const fs::path out = kRoot.fresh_for_test();
   const auto s = test::short_scenario({{"phases.run", "\"train\""}, {"output.figures", "false"}});
   const std::string text = run(s, out);
   EXPECT_EQ(read_file(out / kOriginFile), "/scenarios/short.toml\n");
@@ -60,7 +55,7 @@ TEST(FollowingRunScenario, APolicyThatNeverPushesChangesNoSubjectsDanger) {
   // Both segments of a subject meet the same lead and noise (common seeds), and a pedal that
   // never pushes is the passive one: the same danger in both, no reduction, nobody better,
   // every paired difference zero (Wilcoxon p = 1).
-  const fs::path out = out_dir();
+  const fs::path out = kRoot.fresh_for_test();
   const auto s = test::short_scenario({{"phases.run", "\"test\""},
                                        {"phases.policy", "\"" + (test::kScenarios / "following/policies/never.tables").string() + "\""},
                                        {"phases.test.subjects", "2"},

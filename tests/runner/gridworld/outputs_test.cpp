@@ -12,33 +12,16 @@
 
 #include "config/scenario.h"
 #include "learner/table_io.h"
+#include "tests/runner/gridworld/tiny_scenario.h"
 
 namespace satsim::runner {
 namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
 
-// Pictures and figures off: these tests need no renderer and no real run.
-constexpr const char* kTiny = R"(mode = "gridworld"
-name = "tiny"
-seed = 3
-[world]
-map_text = "S.G\n"
-rc = 0.8
-[learner]
-algorithms = ["satisficing", "greedy"]
-gamma = 0.9
-[experiment]
-learners = 2
-epochs = 200
-[output]
-figures = false
-pictures = false
-)";
-
-config::GridScenario tiny(const std::vector<config::Override>& overrides = {}) {
-  return std::get<config::GridScenario>(config::load_scenario_text(kTiny, "tiny.toml", kScenarios, overrides).spec);
-}
+using test::tiny_greedy;
+using test::tiny_satisficing;
+using test::tiny_scenario;
 
 const std::string kCurveHeader =
     "algorithm,epoch,path_length_mean,path_length_sd,path_length_ci95,collisions_mean,collisions_sd,"
@@ -65,50 +48,27 @@ TEST(GridworldOutputs, CsvsOfNoResultsAreTheHeaderAlone) {
             "algorithm,world,obstacles,shortest_path,steady_path_length,steady_collisions,convergence_epoch\n");
 }
 
-AlgorithmResult satisficing_result() {
-  AlgorithmResult r;
-  r.algorithm = learner::Algorithm::Satisficing;
-  r.steady_path_length = 12.5;
-  r.steady_collisions = 0.25;
-  r.steady_path_length_ci95 = 1.5;
-  r.steady_collisions_ci95 = 0.125;
-  r.steady_reached_fraction = 0.75;
-  r.convergence_epoch_mean = 150;
-  r.worlds_converged = 1;
-  r.env_steps = 4321;
-  r.capped_epochs = 2;
-  r.test_trials = 8;
-  r.capped_test_trials = 1;
-  r.wall_seconds = 0.5;
-  return r;
-}
-
 TEST(GridworldSummaryJson, RootKeysInOrderWithTheScenariosValues) {
-  const config::GridScenario s = tiny();
-  const std::string text = gridworld_summary_json(s, {satisficing_result()});
+  const config::GridScenario s = tiny_scenario();
+  const std::string text = gridworld_summary_json(s, {tiny_satisficing()});
   EXPECT_EQ(text.rfind("{\n  \"mode\": \"gridworld\",\n  \"satsim\": {", 0), 0u) << text;  // indented by two
   EXPECT_EQ(text.back(), '\n');
-  const auto j = nlohmann::ordered_json::parse(text);
+  auto j = nlohmann::ordered_json::parse(text);
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"mode", "satsim", "scenario", "seed", "rc", "gamma", "learners", "worlds",
                                             "epochs", "goal_reached_threshold", "algorithms"}));
-  EXPECT_EQ(j["scenario"], "tiny");
-  EXPECT_EQ(j["seed"], 3);
-  EXPECT_EQ(j["rc"], 0.8);
-  EXPECT_EQ(j["gamma"], 0.9);
-  EXPECT_EQ(j["learners"], 2);
-  EXPECT_EQ(j["worlds"], 1);
-  EXPECT_EQ(j["epochs"], 200);
   EXPECT_EQ(j["algorithms"].size(), 1u);
+  // Every other root value is the scenario's (satsim is the build that wrote it: runner/output/made_by.h).
+  j.erase("satsim");
+  j.erase("algorithms");
+  EXPECT_EQ(j.dump(), R"({"mode":"gridworld","scenario":"tiny","seed":3,"rc":0.8,"gamma":0.9,"learners":2,)"
+                      R"("worlds":1,"epochs":200,"goal_reached_threshold":0.5})");
 }
 
 TEST(GridworldSummaryJson, AnAlgorithmsObjectHoldsItsResultsAndTheScenariosSettingsInOrder) {
-  AlgorithmResult never;
-  never.algorithm = learner::Algorithm::Greedy;
-  never.steady_path_length = 40;
-  never.steady_reached_fraction = 0.05;
-  const auto j = nlohmann::ordered_json::parse(gridworld_summary_json(tiny(), {satisficing_result(), never}));
+  const auto j =
+      nlohmann::ordered_json::parse(gridworld_summary_json(tiny_scenario(), {tiny_satisficing(), tiny_greedy()}));
   ASSERT_EQ(j["algorithms"].size(), 2u);
   // Whole-valued doubles keep their ".0"; counts are integers; the learning-epoch cap is renamed.
   EXPECT_EQ(j["algorithms"][0].dump(),
@@ -126,19 +86,19 @@ TEST(GridworldSummaryJson, AnAlgorithmsObjectHoldsItsResultsAndTheScenariosSetti
 }
 
 TEST(GridworldSummaryJson, WorldsCountsTheRandomWorldsAndIsOneForAMap) {
-  config::GridScenario s = tiny();
+  config::GridScenario s = tiny_scenario();
   s.worlds = 5;  // not random: the count is not used
-  auto j = nlohmann::json::parse(gridworld_summary_json(s, {satisficing_result()}));
+  auto j = nlohmann::json::parse(gridworld_summary_json(s, {tiny_satisficing()}));
   EXPECT_EQ(j["worlds"], 1);
   EXPECT_EQ(j["algorithms"][0]["worlds"], 1);
   s.random_world = true;
-  j = nlohmann::json::parse(gridworld_summary_json(s, {satisficing_result()}));
+  j = nlohmann::json::parse(gridworld_summary_json(s, {tiny_satisficing()}));
   EXPECT_EQ(j["worlds"], 5);
   EXPECT_EQ(j["algorithms"][0]["worlds"], 5);
 }
 
 TEST(GridworldSummaryJson, NoResultsIsAnEmptyList) {
-  const auto j = nlohmann::json::parse(gridworld_summary_json(tiny(), {}));
+  const auto j = nlohmann::json::parse(gridworld_summary_json(tiny_scenario(), {}));
   ASSERT_TRUE(j["algorithms"].is_array());
   EXPECT_TRUE(j["algorithms"].empty());
 }
@@ -152,8 +112,8 @@ learner::Tables marked_tables(learner::Algorithm a, double mark) {
 }
 
 TEST(GridworldOutputsSet, OneLearnersTablesAreNamedAfterTheAlgorithmAlone) {
-  const config::GridScenario s = tiny();
-  AlgorithmResult a = satisficing_result(), b;
+  const config::GridScenario s = tiny_scenario();
+  AlgorithmResult a = tiny_satisficing(), b;
   a.curve.push_back({100, 20.5, 1, 2, 0.5, 0.1, 0.2, 1, 1.5});
   a.tables.push_back(marked_tables(a.algorithm, 7));
   b.algorithm = learner::Algorithm::Greedy;  // kept no tables: no file
@@ -177,7 +137,7 @@ TEST(GridworldOutputsSet, OneLearnersTablesAreNamedAfterTheAlgorithmAlone) {
 
 TEST(GridworldOutputsSet, EveryLearnersTablesAreNamedAndSeededByWorldAndLearner) {
   // Two worlds of two learners: table i is world i / 2, learner i % 2.
-  config::GridScenario s = tiny();
+  config::GridScenario s = tiny_scenario();
   s.random_world = true;
   s.worlds = 2;
   AlgorithmResult r;
@@ -198,7 +158,7 @@ TEST(GridworldOutputsSet, EveryLearnersTablesAreNamedAndSeededByWorldAndLearner)
 }
 
 TEST(GridworldOutputsSet, TheEffectiveScenarioSaysWhatItIsAndLoadsBackToTheSameScenario) {
-  const config::GridScenario s = tiny({{"seed", "11"}, {"experiment.test_every", "50"}});
+  const config::GridScenario s = tiny_scenario({{"seed", "11"}, {"experiment.test_every", "50"}});
   const std::string toml = gridworld_outputs(s, {}).files().at("scenario.toml");
   const std::string comment =
       "# Effective scenario: defaults and overrides applied. `satsim run` on this file repeats the run.\n";

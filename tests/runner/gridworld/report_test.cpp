@@ -10,59 +10,26 @@
 
 #include "config/scenario.h"
 #include "runner/gridworld/figures.h"
+#include "tests/runner/gridworld/tiny_scenario.h"
 
 namespace satsim::runner {
 namespace {
 
-const std::filesystem::path kScenarios = std::filesystem::path(SATSIM_SOURCE_DIR) / "scenarios";
+using test::tiny_greedy;
+using test::tiny_scenario;
 
-config::GridScenario tiny() {
-  return std::get<config::GridScenario>(config::load_scenario_text(R"(mode = "gridworld"
-name = "tiny"
-seed = 3
-[world]
-map_text = "S.G\n"
-rc = 0.8
-[learner]
-algorithms = ["satisficing", "greedy"]
-gamma = 0.9
-[experiment]
-learners = 2
-epochs = 200
-)",
-                                                                   "tiny.toml", kScenarios)
-                                            .spec);
-}
-
-// Converged in its one world, reaching the goal at every learner's last test trial.
+// Converged in its one world (test::tiny_satisficing(): steady path 12.5 +- 1.5, collisions
+// 0.25 +- 0.125, 75 % reached, epoch 150), reaching the goal at every learner's last test trial.
 AlgorithmResult satisficing() {
-  AlgorithmResult r;
-  r.algorithm = learner::Algorithm::Satisficing;
-  r.curve.push_back({100, 30, 0, 5, 1, 0, 0.5, 0.5, 2});
-  r.curve.push_back({200, 20.5, 0, 2, 0.5, 0, 0.2, 1, 1.5});
-  r.steady_path_length = 12.5;
-  r.steady_path_length_ci95 = 1.5;
-  r.steady_collisions = 0.25;
-  r.steady_collisions_ci95 = 0.125;
-  r.steady_reached_fraction = 0.75;
-  r.worlds_converged = 1;
-  r.convergence_epoch_mean = 150;
-  return r;
-}
-
-// Never converged, and no test point kept.
-AlgorithmResult greedy() {
-  AlgorithmResult r;
-  r.algorithm = learner::Algorithm::Greedy;
-  r.steady_path_length = 40;
-  r.steady_reached_fraction = 0.05;
+  AlgorithmResult r = test::tiny_satisficing();
+  r.curve = {{100, 30, 0, 5, 1, 0, 0.5, 0.5, 2}, {200, 20.5, 0, 2, 0.5, 0, 0.2, 1, 1.5}};
   return r;
 }
 
 TEST(GridworldReport, ThePageOfASmallRunByHand) {
   // Intervals are mean (mean - half … mean + half); the last test's reached fraction has the
   // Wilson interval of 2 of 2 learners: 34.2 % … 100 %.
-  EXPECT_EQ(gridworld_report_md(tiny(), {satisficing(), greedy()}, {}),
+  EXPECT_EQ(gridworld_report_md(tiny_scenario(), {satisficing(), tiny_greedy()}, {}),
             "# tiny\n\n"
             "Gridworld run, seed 3: one fixed map (inline in `scenario.toml`), rc = 0.8 (probability the intended "
             "move happens), γ = 0.9; 2 learners per world trained for 200 learning epochs, a test trial every 100 "
@@ -86,7 +53,7 @@ TEST(GridworldReport, ThePageOfASmallRunByHand) {
 }
 
 TEST(GridworldReport, RandomWorldsCountEveryWorldsLearners) {
-  config::GridScenario s = tiny();
+  config::GridScenario s = tiny_scenario();
   s.random_world = true;
   s.worlds = 3;
   AlgorithmResult r = satisficing();
@@ -104,7 +71,7 @@ TEST(GridworldReport, RandomWorldsCountEveryWorldsLearners) {
 TEST(GridworldReport, TheLearningCurvesAreShownFirstAndEveryOtherPictureIsLinked) {
   const std::vector<std::string> pictures = {"pictures/satisficing_policy.png", kLearningCurvesFigure,
                                              "pictures/satisficing_values.png"};
-  const std::string md = gridworld_report_md(tiny(), {satisficing()}, pictures);
+  const std::string md = gridworld_report_md(tiny_scenario(), {satisficing()}, pictures);
   const std::string figures = md.substr(md.find("## Figures\n\n"));
   EXPECT_EQ(figures,
             "## Figures\n\n"

@@ -17,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "runner/gridworld/checkpoint.h"
 #include "runner/output/run_folder.h"
+#include "tests/runner/gridworld/tiny_scenario.h"
 #include "tests/support/input_error_of.h"
 #include "tests/support/scratch_dir.h"
 
@@ -25,40 +26,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kScenarios = fs::path(SATSIM_SOURCE_DIR) / "scenarios";
 const test::ScratchRoot kRoot("satsim_gridworld_run");
 
-// An emptied folder named after the running test, in a root that exists.
-fs::path out_dir() {
-  fs::create_directories(kRoot.path());
-  return kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name());
+// The shared tiny scenario (tests/runner/gridworld/tiny_scenario.h) with two test points
+// (epochs 100 and 200); the steady state is the last point alone and a curve converges at the
+// first point within 20 % of it. No tables either: finished learners need none in a checkpoint.
+config::GridScenario tiny(std::vector<config::Override> overrides = {}) {
+  overrides.insert(overrides.begin(), {{"experiment.steady_points", "1"},
+                                       {"experiment.running_mean_points", "1"},
+                                       {"experiment.convergence_tolerance", "0.2"},
+                                       {"output.tables", "\"none\""}});
+  return test::tiny_scenario(overrides);
 }
 
-// Two test points (epochs 100 and 200); the steady state is the last point alone and a curve
-// converges at the first point within 20 % of it. No tables, pictures or figures: nothing
-// to draw, and finished learners need no tables in a checkpoint.
-config::GridScenario tiny(const std::vector<config::Override>& overrides = {}) {
-  return std::get<config::GridScenario>(config::load_scenario_text(R"(mode = "gridworld"
-name = "tiny"
-seed = 3
-[world]
-map_text = "S.G\n"
-rc = 0.8
-[learner]
-algorithms = ["satisficing", "greedy"]
-[experiment]
-learners = 2
-epochs = 200
-steady_points = 1
-running_mean_points = 1
-convergence_tolerance = 0.2
-[output]
-tables = "none"
-figures = false
-pictures = false
-)",
-                                                                   "tiny.toml", kScenarios, overrides)
-                                            .spec);
+// A run into `out` that resumes from `file`.
+RunRequest resuming(const fs::path& out, const CheckpointFile& file) {
+  RunRequest request;
+  request.out_dir = out;
+  request.resume = &file;
+  return request;
 }
 
 std::set<std::string> entries(const fs::path& dir) {
@@ -68,7 +54,7 @@ std::set<std::string> entries(const fs::path& dir) {
 }
 
 TEST(GridworldRun, WritesEveryOutputAndItsOriginAndReportsProgressToTheEnd) {
-  const fs::path out = out_dir();
+  const fs::path out = kRoot.fresh_for_test();
   RunRequest request;
   request.out_dir = out;
   request.origin = "/scenarios/tiny.toml";
@@ -124,11 +110,9 @@ GridCheckpoint all_finished() {
 }
 
 TEST(GridworldRun, ResumedFromFinishedLearnersPrintsTheirSteadyStatesByHand) {
-  const fs::path out = out_dir();
+  const fs::path out = kRoot.fresh_for_test();
   const CheckpointFile file{"gridworld", 0, "", encode_grid_checkpoint(all_finished())};
-  RunRequest request;
-  request.out_dir = out;
-  request.resume = &file;
+  const RunRequest request = resuming(out, file);
   const std::string text = run_gridworld_scenario(tiny(), request);
   // Satisficing: the curve is 12 then 6 steps, 0.5 then 0 collisions; the steady state is the
   // last point, which the first is not within 20 % of: it converged at epoch 200, every trial
@@ -147,11 +131,9 @@ TEST(GridworldRun, ResumedFromFinishedLearnersPrintsTheirSteadyStatesByHand) {
 }
 
 TEST(GridworldRun, ACheckpointOfAnotherScenarioIsRefusedAndNothingIsWritten) {
-  const fs::path out = out_dir();
+  const fs::path out = kRoot.fresh_for_test();
   const CheckpointFile file{"gridworld", 0, "", encode_grid_checkpoint(all_finished())};
-  RunRequest request;
-  request.out_dir = out;
-  request.resume = &file;
+  const RunRequest request = resuming(out, file);
   // Three learners a world where the checkpoint has two.
   EXPECT_EQ(test::input_error_of([&] { run_gridworld_scenario(tiny({{"experiment.learners", "3"}}), request); }),
             (out / "checkpoint/state.ckpt").string() +

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "core/atomic_file.h"
 #include "tests/support/input_error_of.h"
@@ -26,12 +27,17 @@ const std::string kCurveHeader = result_header(kCurveColumns) + '\n';
 
 // A run folder holding these three files (data rows after their headers).
 fs::path run_dir(const std::string& algorithms, const std::string& worlds, const std::string& curve) {
-  const fs::path dir = kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path dir = kRoot.fresh_for_test();
   fs::create_directories(dir);
   write_file_atomic(dir / "sweep_algorithms.csv", kAlgorithmsHeader + algorithms);
   write_file_atomic(dir / "sweep_worlds.csv", kWorldsHeader + worlds);
   write_file_atomic(dir / "curve.csv", kCurveHeader + curve);
   return dir;
+}
+
+// A world's fields in the order of a sweep_worlds.csv row (after its algorithm).
+std::tuple<int, int, int, double, double, int> world_row(const WorldResult& w) {
+  return {w.world, w.obstacles, w.shortest_path, w.steady_path_length, w.steady_collisions, w.convergence_epoch};
 }
 
 TEST(SweepAlgorithmsColumns, TheAlgorithmThenEveryAlgorithmColumnInOrder) {
@@ -76,12 +82,7 @@ TEST(ReadRunResults, EveryRowGoesToItsAlgorithmInFileOrder) {
   EXPECT_EQ(g.env_steps, 18446744073709551615u);  // every digit of the largest count
 
   ASSERT_EQ(s.worlds.size(), 2u);
-  EXPECT_EQ(s.worlds[1].world, 1);
-  EXPECT_EQ(s.worlds[1].obstacles, 4);
-  EXPECT_EQ(s.worlds[1].shortest_path, 9);
-  EXPECT_EQ(s.worlds[1].steady_path_length, 13);
-  EXPECT_EQ(s.worlds[1].steady_collisions, 0.5);
-  EXPECT_EQ(s.worlds[1].convergence_epoch, -1);
+  EXPECT_EQ(world_row(s.worlds[1]), std::tuple(1, 4, 9, 13.0, 0.5, -1));
   EXPECT_TRUE(s.worlds[0].curve.empty());  // not in the files
   ASSERT_EQ(g.worlds.size(), 1u);
   EXPECT_EQ(g.worlds[0].steady_path_length, 40);

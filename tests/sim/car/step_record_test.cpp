@@ -45,28 +45,11 @@ std::string column(const StepRecord& r, std::string_view name) {
 
 TEST(StepRecord, EachColumnHoldsTheFieldOfItsName) {
   // A distinct value in every field: the step_log.cpp static_assert checks only the count.
-  StepRecord r;
-  r.time_s = 1.5;
-  r.lead_position_m = 2.5;
-  r.ego_position_m = 3.5;
-  r.lead_speed_mps = 4.5;
-  r.ego_speed_mps = 5.5;
-  r.lead_accel_mps2 = 6.5;
-  r.ego_accel_mps2 = 7.5;
-  r.gap_m = 8.5;
-  r.headway_s = 9.5;
-  r.inverse_ttc_per_s = 10.5;
-  r.headway_bin = 11;
-  r.inverse_ttc_bin = 12;
-  r.state_bin = 13;
-  r.pedal_position = 14.5;
-  r.brake_pedal = 15.5;
-  r.foot_force_N = 16.5;
-  r.haptic_force_N = 17.5;
-  r.action = 18;
-  r.reward = 19.5;
-  r.eyes_on_road = 20;
-  r.collision = 21;
+  const StepRecord r{.time_s = 1.5, .lead_position_m = 2.5, .ego_position_m = 3.5, .lead_speed_mps = 4.5,
+                     .ego_speed_mps = 5.5, .lead_accel_mps2 = 6.5, .ego_accel_mps2 = 7.5, .gap_m = 8.5,
+                     .headway_s = 9.5, .inverse_ttc_per_s = 10.5, .headway_bin = 11, .inverse_ttc_bin = 12,
+                     .state_bin = 13, .pedal_position = 14.5, .brake_pedal = 15.5, .foot_force_N = 16.5,
+                     .haptic_force_N = 17.5, .action = 18, .reward = 19.5, .eyes_on_road = 20, .collision = 21};
   EXPECT_EQ(column(r, "time_s"), "1.5");
   EXPECT_EQ(column(r, "lead_position_m"), "2.5");
   EXPECT_EQ(column(r, "ego_position_m"), "3.5");
