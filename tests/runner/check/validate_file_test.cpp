@@ -24,7 +24,7 @@ const fs::path kScenarios = fs::path(SATSIM_SOURCE_DIR) / "scenarios";
 
 // `text` as `name` in a folder of its own for the running test.
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path dir = kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path dir = kRoot.fresh_for_test();
   fs::create_directories(dir);
   write_file_atomic(dir / name, text);
   return (dir / name).string();

@@ -23,11 +23,8 @@ const std::string kTiny = std::string(SATSIM_SOURCE_DIR) + "/scenarios/sweeps/ti
 
 const test::ScratchRoot kRoot("satsim_sweep_results");
 
-// An emptied folder named after the running test.
-fs::path fresh_dir() { return kRoot.fresh(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
-
 TEST(SweepResults, ARunsFilesGiveBackTheExperimentsResultsExactly) {
-  const fs::path tmp = fresh_dir();
+  const fs::path tmp = kRoot.fresh_for_test();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
   const auto scenarios = load_gridworld_sweep_scenarios(spec, plan);
@@ -71,7 +68,7 @@ TEST(SweepResults, ARunsFilesGiveBackTheExperimentsResultsExactly) {
 }
 
 TEST(SweepResults, SweepsRunAsOneAreShardedOverTheirConcatenatedRuns) {
-  const fs::path tmp = fresh_dir();
+  const fs::path tmp = kRoot.fresh_for_test();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
   const auto scenarios = load_gridworld_sweep_scenarios(spec, plan);
@@ -97,7 +94,7 @@ std::string error_of(const std::function<void()>& f) { return test::input_error_
 
 // Every cell a merge reads is located when it is bad: file, line and column name.
 TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
-  const fs::path tmp = fresh_dir();
+  const fs::path tmp = kRoot.fresh_for_test();
   fs::create_directories(tmp);
   const fs::path f = tmp / "sweep_worlds.csv";
   const std::string header =
@@ -126,7 +123,7 @@ TEST(SweepResultsCsv, BadCellsAreLocatedByLineAndColumn) {
 }
 
 TEST(SweepResultsCsv, MergeRefusesANanInARunsWorldsWithItsLine) {
-  const fs::path tmp = fresh_dir();
+  const fs::path tmp = kRoot.fresh_for_test();
   const SweepSpec spec = read_sweep_file(kTiny);
   const SweepPlan plan = expand_sweep(spec);
   run_sweep(plan, load_gridworld_sweep_scenarios(spec, plan), tmp, SweepRunOptions{});

@@ -40,18 +40,9 @@ const std::vector<Poison> kChecked = {
 };
 
 StepRecord plausible_record() {
-  StepRecord r;
-  r.time_s = 12.5;
-  r.lead_position_m = 400.0;
-  r.ego_position_m = 360.0;
-  r.lead_speed_mps = 25.0;
-  r.ego_speed_mps = 24.0;
-  r.gap_m = 35.5;
-  r.headway_s = 1.48;
-  r.inverse_ttc_per_s = 0.028;
-  r.pedal_position = 0.31;
-  r.foot_force_N = 26.0;
-  return r;
+  return {.time_s = 12.5, .lead_position_m = 400.0, .ego_position_m = 360.0, .lead_speed_mps = 25.0,
+          .ego_speed_mps = 24.0, .gap_m = 35.5, .headway_s = 1.48, .inverse_ttc_per_s = 0.028,
+          .pedal_position = 0.31, .foot_force_N = 26.0};
 }
 
 TEST(FiniteCheck, FiniteStepPasses) {

@@ -2,22 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 #include <string>
 
 #include "sim/car/vehicle_params.h"
+#include "tests/support/invalid_argument_of.h"
 
 namespace satsim::car {
 namespace {
-
-std::string invalid_message(auto&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
 
 TEST(Powertrain, TorqueMapAtHandPickedEngineSpeeds) {
   const PowertrainParams p;
@@ -71,10 +62,10 @@ TEST(Powertrain, BrakeDecelIsLinearAndClamped) {
 TEST(Powertrain, ValidationNamesTheField) {
   PowertrainParams p;
   p.beta = 1.5;
-  EXPECT_EQ(invalid_message([&] { validate(p); }), "powertrain.beta: must be in [0, 1)");
+  EXPECT_EQ(test::invalid_argument_of([&] { validate(p); }), "powertrain.beta: must be in [0, 1)");
   p = PowertrainParams{};
   p.gear_ratios_radpm[2] = 30.0;
-  EXPECT_EQ(invalid_message([&] { validate(p); }),
+  EXPECT_EQ(test::invalid_argument_of([&] { validate(p); }),
             "powertrain.gear_ratios_radpm[2]: must be below the previous gear's");
   EXPECT_NO_THROW(validate(PowertrainParams{}));
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/car/powertrain.h"
+#include "tests/support/invalid_argument_of.h"
 
 namespace satsim::car {
 namespace {
@@ -21,15 +22,6 @@ RoadWorld apart(double speed_mps, const VehicleParams& v = {}) {
   w.initial_speed_mps = speed_mps;
   w.initial_gap_m = 300.0;
   return RoadWorld(w, v, v);
-}
-
-std::string invalid_message(auto&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 TEST(RoadWorld, StartsAtTheRequestedPlacesAndTime) {
@@ -275,13 +267,14 @@ TEST(RoadWorld, CollisionResponseNamesRoundTrip) {
 TEST(RoadWorld, ValidationNamesTheField) {
   WorldParams w;
   w.dt_s = 0.0;
-  EXPECT_EQ(invalid_message([&] { validate(w); }), "world.dt_s: must be in (0, 0.05]");
+  EXPECT_EQ(test::invalid_argument_of([&] { validate(w); }), "world.dt_s: must be in (0, 0.05]");
   w = WorldParams{};
   w.reset_gap_m = -1.0;
-  EXPECT_EQ(invalid_message([&] { validate(w, "scenario.world."); }), "scenario.world.reset_gap_m: must be in (0, 500]");
+  EXPECT_EQ(test::invalid_argument_of([&] { validate(w, "scenario.world."); }),
+            "scenario.world.reset_gap_m: must be in (0, 500]");
   VehicleParams bad;
   bad.tyre_friction = 0.0;
-  EXPECT_EQ(invalid_message([&] { RoadWorld(WorldParams{}, VehicleParams{}, bad); }),
+  EXPECT_EQ(test::invalid_argument_of([&] { RoadWorld(WorldParams{}, VehicleParams{}, bad); }),
             "ego.tyre_friction: must be in (0, 3]");
 }
 

@@ -6,19 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "tests/support/invalid_argument_of.h"
 
 namespace satsim::car {
 namespace {
 
 std::string invalid_message(const VehicleParams& v, const std::string& prefix) {
-  try {
-    validate(v, prefix);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
+  return test::invalid_argument_of([&] { validate(v, prefix); });
 }
 
 TEST(VehicleParams, TheDefaultCarIsValid) {
