@@ -49,6 +49,7 @@ def moves_to_goal(det):
     for (cell, a), (nxt, goal) in succ.items():
         into[nxt].append(cell)
         if goal:
+            dist[nxt] = 0  # the goal itself, so the move into it counts as on the route
             dist[cell] = 1
             frontier.append(cell)
     while frontier:
