@@ -1,5 +1,7 @@
 #include "config/gridworld_scenario.h"
 
+#include <iterator>
+
 #include "config/gridworld_fields.h"
 #include "config/resource_estimate.h"
 #include "core/atomic_file.h"
@@ -136,6 +138,9 @@ GridScenario read_grid_scenario(const Document& doc, const std::filesystem::path
     GridExperimentParams& x = s.experiment;
     read_fields(*e, x, kGridExperimentFields);
     if (x.test_every > x.epochs) e->fail("test_every", "must not exceed experiment.epochs");
+    const std::vector<std::string> rules(std::begin(learner::kSatisficingTestRuleNames),
+                                         std::end(learner::kSatisficingTestRuleNames));
+    x.satisficing_test_rule = *learner::parse_test_rule(e->choice("satisficing_test_rule", rules.front(), rules));
     e->finish();
   }
   if (auto o = root.section("output")) {
@@ -171,6 +176,8 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
     learner.insert("alpha", "paper");
   else
     learner.insert("alpha", s.learner.alpha.constant_alpha);
+  toml::table experiment = fields_toml(s.experiment, kGridExperimentFields);
+  experiment.insert("satisficing_test_rule", std::string(learner::test_rule_name(s.experiment.satisficing_test_rule)));
   toml::table output = fields_toml(s, kGridOutputFields);
   output.insert("tables", s.tables == TableOutput::None ? "none" : s.tables == TableOutput::All ? "all" : "first");
   toml::table out{{"mode", "gridworld"},
@@ -179,7 +186,7 @@ toml::table grid_scenario_to_toml(const GridScenario& s) {
                      {"world", world},
                      {"rewards", fields_toml(s.rewards, kGridRewardFields)},
                      {"learner", learner},
-                     {"experiment", fields_toml(s.experiment, kGridExperimentFields)},
+                     {"experiment", experiment},
                      {"output", output}};
   if (!s.expectations.empty()) out.insert("expectations", expectations_to_toml(s.expectations));
   return out;

@@ -15,6 +15,7 @@
 #include "config/toml_reader.h"
 #include "learner/algorithm.h"
 #include "learner/learner_params.h"
+#include "learner/test_rule.h"
 #include "sim/gridworld/grid_world.h"
 #include "sim/gridworld/random_world.h"
 
@@ -35,6 +36,9 @@ struct GridExperimentParams {
   int running_mean_points = 5;        // convergence: running mean of N test points ...
   double convergence_tolerance = 0;   // ... within this fraction of the steady state; 0 = the paper's
                                       // 0.2 / 0.3 / 0.4 for rc >= 0.99 / >= 0.9 / below
+  // How satisficing learners act in test trials: the paper's uniform draw, or a departure
+  // (learner/test_rule.h).
+  learner::SatisficingTestRule satisficing_test_rule = learner::SatisficingTestRule::Uniform;
 };
 
 enum class TableOutput { None, First, All };

@@ -34,6 +34,19 @@ ActionId SatisficingLearner::explore(StateId s, Rng& rng) {
 
 ActionId SatisficingLearner::test_action(StateId s, Rng& rng) const { return pick(strongly_satisficing(s), rng); }
 
+ActionId SatisficingLearner::largest_margin_action(StateId s, Rng& rng) const {
+  const ActionMask set = strongly_satisficing(s);
+  const ActionValues muA = mu_A(s), muR = mu_R(s);
+  double best = 0.0;
+  bool first = true;
+  for (ActionId a = 0; a < num_actions(); ++a)
+    if (contains(set, a) && (first || muA[a] - muR[a] > best)) best = muA[a] - muR[a], first = false;
+  ActionMask top = 0;
+  for (ActionId a = 0; a < num_actions(); ++a)
+    if (contains(set, a) && muA[a] - muR[a] == best) top |= ActionMask{1} << a;
+  return pick(top, rng);
+}
+
 ActionId SatisficingLearner::preferred_action(StateId s, ActionId preferred) const {
   const ActionValues muA = mu_A(s), muR = mu_R(s);
   const std::size_t n = num_actions();

@@ -38,6 +38,10 @@ class SatisficingLearner {
   // Test trials (Section 4): uniform over the strongly satisficing set.
   ActionId test_action(StateId s, Rng& rng) const;
 
+  // A departure test rule (learner/test_rule.h): uniform over the strongly satisficing
+  // actions of largest mu_A - mu_R, the margin (6) maximises (one rng draw, as test_action).
+  ActionId largest_margin_action(StateId s, Rng& rng) const;
+
   // The Section 5.2 deterministic policy at s (see preferred_or_most_acceptable).
   ActionId preferred_action(StateId s, ActionId preferred) const;
 

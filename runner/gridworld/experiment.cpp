@@ -88,7 +88,7 @@ bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::
     if ((epoch + 1) % x.test_every != 0) continue;
 
     const TestTrial trial = run_test_trial(
-        world, x.test_step_cap, test_rng, [&](std::uint32_t ts, Rng& rng) { return agent.test_action(ts, rng); },
+        world, x.test_step_cap, test_rng, [&](std::uint32_t ts, Rng& rng) { return learner::test_action(agent, ts, rng, x.satisficing_test_rule); },
         [](std::uint32_t, auto, const Rng&) {}, [](std::uint32_t, const grid::GridStep&) {});
     t.env_steps += static_cast<std::uint64_t>(trial.steps);
     t.path_length.push_back(trial.steps);

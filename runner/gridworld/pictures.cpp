@@ -229,7 +229,8 @@ std::map<std::string, std::string> gridworld_pictures(const config::GridScenario
       const std::string name(learner::algorithm_name(r.algorithm));
       const learner::Tables& t = r.tables.front();
       const TrialReplay trial =
-          replay_test_trial(r.algorithm, t, s.learner, world, s.experiment.test_step_cap, seed);
+          replay_test_trial(r.algorithm, t, s.learner, world, s.experiment.test_step_cap, seed,
+                            s.experiment.satisficing_test_rule);
       files["pictures/" + name + "_policy.png"] =
           render::encode_png(render::render_gridworld(*renderer, policy_picture(r.algorithm, t, s.learner,
                                                                                world.map(), trial), opt));

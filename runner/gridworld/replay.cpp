@@ -22,7 +22,7 @@ std::uint32_t neighbour_cell(const grid::GridMap& map, std::uint32_t cell, std::
 
 TrialReplay replay_test_trial(learner::Algorithm algorithm, const learner::Tables& tables,
                               const learner::LearnerParams& params, const grid::GridWorld& world, int step_cap,
-                              std::uint64_t seed) {
+                              std::uint64_t seed, learner::SatisficingTestRule rule) {
   if (step_cap < 1) throw std::invalid_argument("replay_test_trial: step_cap must be >= 1");
   if (tables.num_states() != world.num_states() || tables.num_actions() != grid::kNumActions ||
       tables.kind() != learner::table_kind(algorithm))
@@ -36,7 +36,9 @@ TrialReplay replay_test_trial(learner::Algorithm algorithm, const learner::Table
   std::uint32_t direction = 0;  // of the step being taken, after slip
   const TestTrial trial = run_test_trial(
       world, step_cap, rng,
-      [&](std::uint32_t s, Rng& r) { return std::visit([&](const auto& l) { return l.test_action(s, r); }, agent); },
+      [&](std::uint32_t s, Rng& r) {
+        return std::visit([&](const auto& l) { return learner::test_action(l, s, r, rule); }, agent);
+      },
       [&](std::uint32_t, auto a, const Rng& r) {
         // The slip draw is peeked on a copy so the hazard cell entered can be drawn too;
         // world.step then makes the same draw.

@@ -11,6 +11,7 @@
 #include "learner/algorithm.h"
 #include "learner/learner_params.h"
 #include "learner/tables.h"
+#include "learner/test_rule.h"
 #include "sim/gridworld/grid_world.h"
 
 namespace satsim::runner {
@@ -29,13 +30,14 @@ struct TrialReplay {
   bool reached = false;  // entered the goal within step_cap steps
 };
 
-// Runs the test policy of `algorithm` on `tables` (learned in `world` with `params`)
-// from world.start_state() for at most step_cap (>= 1) steps; every random draw comes
-// from Rng(seed). Throws std::invalid_argument when the tables do not fit the world
+// Runs the test policy of `algorithm` on `tables` (learned in `world` with `params`; a
+// satisficing learner acts by `rule`, as in the experiment's test trials) from
+// world.start_state() for at most step_cap (>= 1) steps; every random draw comes from
+// Rng(seed). Throws std::invalid_argument when the tables do not fit the world
 // (num_states, 4 actions) or the algorithm's table kind.
 TrialReplay replay_test_trial(learner::Algorithm algorithm, const learner::Tables& tables,
                               const learner::LearnerParams& params, const grid::GridWorld& world, int step_cap,
-                              std::uint64_t seed);
+                              std::uint64_t seed, learner::SatisficingTestRule rule);
 
 // The cell next to `cell` in direction `action` (grid::Action), or `cell` itself at the border.
 std::uint32_t neighbour_cell(const grid::GridMap& map, std::uint32_t cell, std::uint32_t action);

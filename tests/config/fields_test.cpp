@@ -122,13 +122,14 @@ void expect_rows(const std::vector<Row>& rows, const std::string& section, const
     const std::size_t n = found->keys.size();
     EXPECT_EQ(part(found->cells[1], i, n), f.unit.empty() ? "—" : f.unit) << key;
     EXPECT_EQ(part(found->cells[2], i, n), value) << key;
-    if (std::holds_alternative<double S::*>(f.member))
+    if (std::holds_alternative<double S::*>(f.member)) {
       EXPECT_NE(found->cells[3].find(range_text(f.range)), std::string::npos) << key << ": " << range_text(f.range);
-    else if (std::holds_alternative<int S::*>(f.member))
+    } else if (std::holds_alternative<int S::*>(f.member)) {
       EXPECT_NE(found->cells[3].find(std::to_string(static_cast<long long>(f.range.min)) + " .. " +
                                      std::to_string(static_cast<long long>(f.range.max))),
                 std::string::npos)
           << key;
+    }
   }
 }
 

@@ -37,7 +37,19 @@ TEST(GridScenario, DefaultsAreThePapers) {
   EXPECT_EQ(s.experiment.learning_step_cap, 1000000);  // the paper's "until the goal", with a safety net
   EXPECT_EQ(s.experiment.test_step_cap, 1000000);
   EXPECT_EQ(s.algorithms, std::vector<learner::Algorithm>{learner::Algorithm::Satisficing});
+  EXPECT_EQ(s.experiment.satisficing_test_rule, learner::SatisficingTestRule::Uniform);  // "randomly from S"
   EXPECT_FALSE(s.map_text.empty());
+}
+
+TEST(GridScenario, TheSatisficingTestRuleIsAChoiceWrittenToTheEffectiveScenario) {
+  const GridScenario s = load_text(std::string(kMinimal) + "[experiment]\nsatisficing_test_rule = \"largest_margin\"\n");
+  EXPECT_EQ(s.experiment.satisficing_test_rule, learner::SatisficingTestRule::LargestMargin);
+  std::ostringstream text;
+  text << grid_scenario_to_toml(s);
+  EXPECT_NE(text.str().find("satisficing_test_rule = 'largest_margin'"), std::string::npos) << text.str();
+  EXPECT_EQ(load_text(text.str()).experiment.satisficing_test_rule, learner::SatisficingTestRule::LargestMargin);
+  EXPECT_EQ(error_of(std::string(kMinimal) + "[experiment]\nsatisficing_test_rule = \"best\"\n"),
+            "t.toml:5:25: experiment.satisficing_test_rule: must be one of uniform, largest_margin, got 'best'");
 }
 
 TEST(GridScenario, EveryShippedGridworldScenarioLoads) {

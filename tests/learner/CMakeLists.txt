@@ -16,4 +16,5 @@ satsim_add_test(learner_test
     types_test.cpp
     finite_guard_test.cpp
     policy_test.cpp
+    test_rule_test.cpp
   LIBS satsim_learner)

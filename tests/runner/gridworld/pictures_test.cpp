@@ -62,7 +62,7 @@ TEST(GridworldPictures, GreedyArrowsAndTrajectoryFromQ) {
   tie.q(m.index(0, 0), grid::North) = 1.0;
   EXPECT_EQ(chosen_actions(learner::Algorithm::Greedy, tie, {}, m)[3 * 6 + 0], render::kActNorth | render::kActEast);
 
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 100, 1);
+  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 100, 1, learner::SatisficingTestRule::Uniform);
   const render::GridPicture p = policy_picture(learner::Algorithm::Greedy, q, {}, m, t);
   ASSERT_EQ(p.trajectory.size(), 7u);
   EXPECT_EQ(p.trajectory.front().x, 0);

@@ -16,7 +16,7 @@ namespace {
 TEST(GridworldReplay, FollowsTheGreedyPathCellByCell) {
   const grid::GridWorld world(figure1_map(), 1.0);
   const learner::Tables q = shortest_path_q(world.map());
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 100, 1);
+  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 100, 1, learner::SatisficingTestRule::Uniform);
   const grid::GridMap& m = world.map();
   const std::vector<std::uint32_t> expected = {m.index(0, 0), m.index(1, 0), m.index(2, 0), m.index(3, 0),
                                                m.index(3, 1), m.index(4, 1), m.index(5, 1)};
@@ -30,7 +30,7 @@ TEST(GridworldReplay, StopsAtTheCapAndCountsCollisions) {
   const grid::GridWorld world(figure1_map(), 1.0);
   learner::Tables q = shortest_path_q(world.map());
   q.q(world.start_state(), grid::West) = 2.0;  // into the border, forever
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 3, 1);
+  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 3, 1, learner::SatisficingTestRule::Uniform);
   EXPECT_EQ(t.cells, std::vector<std::uint32_t>(4, world.start_state()));
   EXPECT_EQ(t.steps, 3);
   EXPECT_EQ(t.collisions, 3);
@@ -42,7 +42,7 @@ TEST(GridworldReplay, ListsTheHazardCellBeforeTheReturnToStart) {
   const grid::GridWorld world(grid::parse_map("...\nSHG\n", "inline"), 1.0);
   learner::Tables q(6, 4, learner::TableKind::Q, 0.0);
   q.q(0, grid::East) = 1.0;
-  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 2, 1);
+  const TrialReplay t = replay_test_trial(learner::Algorithm::Greedy, q, {}, world, 2, 1, learner::SatisficingTestRule::Uniform);
   EXPECT_EQ(t.cells, (std::vector<std::uint32_t>{0, 1, 0, 1, 0}));
   EXPECT_EQ(t.hazards, 2);
   EXPECT_FALSE(t.reached);
@@ -51,9 +51,9 @@ TEST(GridworldReplay, ListsTheHazardCellBeforeTheReturnToStart) {
 TEST(GridworldReplay, RejectsTablesOfAnotherShape) {
   const grid::GridWorld world(figure1_map(), 1.0);
   const learner::Tables small(3, 4, learner::TableKind::Q, 0.0);
-  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, small, {}, world, 10, 1), std::invalid_argument);
+  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, small, {}, world, 10, 1, learner::SatisficingTestRule::Uniform), std::invalid_argument);
   const learner::Tables gl(world.num_states(), 4, learner::TableKind::GainLoss, 0.0);
-  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, gl, {}, world, 10, 1), std::invalid_argument);
+  EXPECT_THROW(replay_test_trial(learner::Algorithm::Greedy, gl, {}, world, 10, 1, learner::SatisficingTestRule::Uniform), std::invalid_argument);
 }
 
 }  // namespace
