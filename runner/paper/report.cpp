@@ -161,6 +161,14 @@ std::string corridor_family_section(const PaperResults& results) {
   return md.str();
 }
 
+// " --sections ..." when the report covers other sections than the bench's default ones.
+std::string sections_flag(const PaperScale& scale) {
+  if (scale.sections == PaperScale{}.sections) return "";
+  std::string flag = " --sections";
+  for (const std::string& s : scale.sections) flag += " " + s;
+  return flag;
+}
+
 }  // namespace
 
 std::string write_paper_report(const PaperResults& results, const std::filesystem::path& out) {
@@ -180,7 +188,7 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
         "both run until the goal, with a safety cap of "
      << config::kSafetyStepCap << " steps (every capped epoch and trial is counted below).\n"
      << "Parameters are the paper's and were not tuned. Reproduce: `satsim bench paper --learners " << k42
-     << " --epochs " << epochs << "`.\n\n";
+     << " --epochs " << epochs << sections_flag(scale) << "`.\n\n";
   if (want("4.2") || want("4.3")) {
     md << "Intervals:";
     if (want("4.3"))

@@ -92,7 +92,7 @@ TEST(PaperReport, Section44TableByHandAndOnlyTheSectionsAsked) {
                     "4.3 (10 worlds a density), 300 learning epochs,"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("Reproduce: `satsim bench paper --learners 4 --epochs 300`."), std::string::npos);
+  EXPECT_NE(md.find("Reproduce: `satsim bench paper --learners 4 --epochs 300 --sections 4.4`."), std::string::npos) << md;
   // Collisions at 3 significant digits ± the half-width at 2: 0.123456 -> 0.123, 0.0456 -> 0.046; 1.26 -> 1.3;
   // 1234.4 keeps its integer digits: 1234; 56.7 -> 57. A convergence epoch of -1 is "never".
   EXPECT_NE(md.find("| 0.60 | 0.123 ± 0.046 | 2.5 ± 1.3 | 1200 | never |\n"), std::string::npos) << md;
