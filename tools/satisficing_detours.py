@@ -15,8 +15,8 @@ than the cell it leaves. The script prints:
   point off the route) and how many from a larger set (the uniform draw picked the off-route
   member), and the cells where they happen;
 - the path length the same satisficing tables give under other test rules: the largest
-  mu_A - mu_R within the set (the rule update (6) uses for the next state's value) and uniform
-  over the set's on-route members.
+  mu_A - mu_R within the set (the runner's departure `experiment.satisficing_test_rule =
+  "largest_margin"`, called through the learner) and uniform over the set's on-route members.
 
 Everything is seeded (the trials' slips and draws), so a run prints the same numbers again.
 """
@@ -130,13 +130,10 @@ def main(scenario, tables_dir, trials):
                 rng = np.random.default_rng(5)
 
                 def choose(cell):
+                    if rule == "margin":  # the runner's departure rule itself (learner/test_rule.h)
+                        return int(learner.largest_margin_action(cell))
                     members = sorted(learner.strongly_satisficing(cell))
-                    if rule == "margin":
-                        m = np.array(learner.mu_A(cell)) - np.array(learner.mu_R(cell))
-                        best = max(m[a] for a in members)
-                        members = [a for a in members if m[a] == best]
-                    else:
-                        members = [a for a in members if not off_route(cell, a)] or members
+                    members = [a for a in members if not off_route(cell, a)] or members
                     return int(members[rng.integers(len(members))])
 
                 paths += [trial(env, 1000 * t + 17, choose) for t in range(trials)]

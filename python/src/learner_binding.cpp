@@ -363,6 +363,12 @@ the strongly satisficing set; test_action() does the same on the test stream.)do
     c.def("strongly_satisficing", [](const P& p, std::int64_t s) {
        return members(p.l_.strongly_satisficing(p.state(s, "strongly_satisficing")), p.l_.num_actions());
      }, py::arg("state"), "The strongly satisficing set (1) of `state`, as a list of actions.")
+        .def("largest_margin_action", [](const P& p, std::int64_t s) {
+          return p.l_.largest_margin_action(p.state(s, "largest_margin_action"), *p.test_rng_);
+        }, py::arg("state"),
+        "The departure test rule (learner/test_rule.h, experiment.satisficing_test_rule = \"largest_margin\"): "
+        "uniform over the strongly satisficing actions of largest mu_A - mu_R, drawn from the test stream as "
+        "test_action() is.")
         .def("satisficing", [](const P& p, std::int64_t s) {
           return members(p.l_.satisficing(p.state(s, "satisficing")), p.l_.num_actions());
         }, py::arg("state"), "The satisficing set of `state` (mu_A >= caution_q * mu_R), as a list of actions.")

@@ -35,6 +35,16 @@ def test_hand_computed_update():
     assert q.Q[0].tolist() == [1.0, 0.0] and q.greedy_action(0) == 0
 
 
+def test_largest_margin_action_is_the_runners_departure_rule():
+    # G = 4 3 2 1, L = 3 1 3 3: mu_A = .4 .3 .2 .1, mu_R = .3 .1 .3 .3; the strongly satisficing
+    # set is {0, 1} with margins 0.1 and 0.2, so the rule always takes 1 and the uniform test rule either.
+    l = satsim.SatisficingLearner(1, 4, tremble_H=0, seed=2)
+    l.set_tables(G=np.array([[4.0, 3.0, 2.0, 1.0]]), L=np.array([[3.0, 1.0, 3.0, 3.0]]))
+    assert l.strongly_satisficing(0) == [0, 1]
+    assert {l.largest_margin_action(0) for _ in range(200)} == {1}
+    assert {l.test_action(0) for _ in range(200)} == {0, 1}
+
+
 def test_same_seed_same_learning():
     def train(seed):
         l = satsim.SatisficingLearner(8, 4, seed=seed)
