@@ -22,19 +22,23 @@ struct Field {
   std::variant<double S::*, int S::*, bool S::*> member;
   Range range;            // of a number or an integer (an integer's is closed)
   std::string_view unit;  // as scenarios/README.md's unit column says it
+  std::string_view doc;   // what the key means, after its range in the README's key table
+                          // (config/key_table.h); empty where the README's row is written by hand
 };
 
 template <class S>
-constexpr Field<S> number(std::string_view key, double S::*member, Range range, std::string_view unit = "") {
-  return {key, member, range, unit};
+constexpr Field<S> number(std::string_view key, double S::*member, Range range, std::string_view unit = "",
+                          std::string_view doc = "") {
+  return {key, member, range, unit, doc};
 }
 template <class S>
-constexpr Field<S> integer(std::string_view key, int S::*member, int min, int max, std::string_view unit = "") {
-  return {key, member, closed(min, max), unit};
+constexpr Field<S> integer(std::string_view key, int S::*member, int min, int max, std::string_view unit = "",
+                           std::string_view doc = "") {
+  return {key, member, closed(min, max), unit, doc};
 }
 template <class S>
-constexpr Field<S> flag(std::string_view key, bool S::*member) {
-  return {key, member, {}, "bool"};
+constexpr Field<S> flag(std::string_view key, bool S::*member, std::string_view doc = "") {
+  return {key, member, {}, "bool", doc};
 }
 
 // Reads every field present in `sec` into `s` (absent keys keep s's value), in order, so

@@ -1,6 +1,7 @@
 // config/fields.h and config/following_fields.h: each listed key reads and writes its
-// member, checks its range, and scenarios/README.md's rows say the same default, unit and
-// range as the list (the README is a user's only view of them).
+// member, checks its range, and scenarios/README.md's car-following rows say the same default,
+// unit and range as the list (the README is a user's only view of them; the gridworld table
+// is generated, tests/config/key_table_test.cpp).
 #include "config/fields.h"
 
 #include <algorithm>
@@ -136,12 +137,10 @@ void expect_rows(const std::vector<Row>& rows, const std::string& section, const
 TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   const std::string text = readme();
   ASSERT_FALSE(text.empty());
-  // Both modes have [learner] and [output]: each mode's rows are read from its own part.
-  const std::size_t grid_at = text.find("## Gridworld"), following_at = text.find("## Car-following");
-  ASSERT_NE(grid_at, std::string::npos);
+  // Both modes have [learner] and [output]: the car-following rows are read from its own part.
+  const std::size_t following_at = text.find("## Car-following");
   ASSERT_NE(following_at, std::string::npos);
   const std::vector<Row> rows = key_rows(text.substr(following_at));
-  const std::vector<Row> grid_rows = key_rows(text.substr(grid_at, following_at - grid_at));
   const FollowingScenario s = std::get<FollowingScenario>(
       load_scenario_text("mode = \"car_following\"\n", "f.toml", SATSIM_SOURCE_DIR "/scenarios", {}).spec);
   expect_rows(rows, "simulation", s.simulation, kSimulationFields);
@@ -166,16 +165,7 @@ TEST(Fields, ReadmeRowsSayTheListsDefaultsUnitsAndRanges) {
   expect_rows(rows, "reward", s.reward, kReinforcerFields);
   expect_rows(rows, "output", s.output, kFollowingOutputFields);
   expect_rows(rows, "render", s.render, kRenderFields);
-  const GridScenario g = std::get<GridScenario>(
-      load_scenario_text("mode = \"gridworld\"\n[world]\nmap_text = \"SG\"\n", "g.toml", SATSIM_SOURCE_DIR, {}).spec);
-  expect_rows(grid_rows, "world", g, kGridWorldFields);
-  expect_rows(grid_rows, "world.random", g.random, kRandomWorldFields);
-  expect_rows(grid_rows, "world.random", g, kRandomWorldCountFields);
-  expect_rows(grid_rows, "world.corridor", grid::CorridorWorldSpec{}, kCorridorWorldFields);
-  expect_rows(grid_rows, "rewards", g.rewards, kGridRewardFields);
-  expect_rows(grid_rows, "learner", g.learner, kGridLearnerFields);
-  expect_rows(grid_rows, "experiment", g.experiment, kGridExperimentFields);
-  expect_rows(grid_rows, "output", g, kGridOutputFields);
+  // The gridworld table is generated from its lists (tests/config/key_table_test.cpp).
   // The population's draws: "`key` [lo, hi]" in its `.*` row.
   const Row* draws = nullptr;
   for (const Row& r : rows)
