@@ -1,10 +1,10 @@
 #pragma once
 // A scenario table's plain keys, each written once: its key, the struct member it fills,
-// its range and its unit. The reader checks a value against the range, the effective
-// scenario writes the member back under the key, and tests/config/fields_test.cpp holds
-// scenarios/README.md's rows to the same default, unit and range, so the three cannot
-// drift apart. Keys whose value is not one member (choices, lists, files, keys that
-// exclude each other) stay written out beside their table's list.
+// its range, its unit and its doc. The reader checks a value against the range, the
+// effective scenario writes the member back under the key, and scenarios/README.md's key
+// tables are generated from the lists (config/key_table.h), so the three cannot drift apart.
+// Keys whose value is not one member (choices, lists, files, keys that exclude each other)
+// stay written out beside their table's list, and their README rows in config/*_keys.cpp.
 
 #include <array>
 #include <string_view>
@@ -23,7 +23,7 @@ struct Field {
   Range range;            // of a number or an integer (an integer's is closed)
   std::string_view unit;  // as scenarios/README.md's unit column says it
   std::string_view doc;   // what the key means, after its range in the README's key table
-                          // (config/key_table.h); empty where the README's row is written by hand
+                          // (config/key_table.h)
 };
 
 template <class S>

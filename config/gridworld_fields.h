@@ -1,6 +1,7 @@
 #pragma once
 // The plain keys of the gridworld scenario's tables (config/fields.h), one list per struct:
-// the one list the reader, the effective scenario and the scenarios/README.md check use.
+// the one list the reader, the effective scenario and the scenarios/README.md key table
+// (config/key_table.h) use.
 // Defaults are the structs' own. The map (map, map_text), the algorithms, alpha ("paper" or
 // a number) and output.tables are read beside the lists.
 

@@ -3,8 +3,6 @@
 // (config/fields.h) and the rows of the keys read beside them, so the README cannot say
 // another default, unit or range than the reader checks. tests/config/key_table_test.cpp
 // fails when the README's copy differs and, with SATSIM_UPDATE_KEY_TABLES=1, rewrites it.
-// The gridworld table is generated; the car-following one is still written by hand and
-// checked row by row (tests/config/fields_test.cpp).
 
 #include <array>
 #include <string>
@@ -50,6 +48,9 @@ std::string key_table_markdown(const std::vector<KeyRow>& rows);
 
 // Every key of a gridworld scenario, in the README's order (config/gridworld_keys.cpp).
 std::vector<KeyRow> gridworld_key_rows();
+
+// Every key of a car-following scenario, in the README's order (config/following_keys.cpp).
+std::vector<KeyRow> following_key_rows();
 
 // --- implementation of the templates above
 

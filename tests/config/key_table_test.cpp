@@ -1,5 +1,5 @@
-// config/key_table.h: a field list's rows by hand, and scenarios/README.md's gridworld key table
-// as the generator writes it (SATSIM_UPDATE_KEY_TABLES=1 rewrites the README's copy).
+// config/key_table.h: a field list's rows by hand, and scenarios/README.md's key tables as the
+// generator writes them (SATSIM_UPDATE_KEY_TABLES=1 rewrites the README's copies).
 #include "config/key_table.h"
 
 #include <gtest/gtest.h>
@@ -44,27 +44,45 @@ TEST(KeyTable, PowersOfTenFromTenThousandOnly) {
   EXPECT_EQ(range_with_powers(at_least(0.0)), ">= 0");
 }
 
-const std::string kBegin = "<!-- generated: the gridworld key table (config/gridworld_keys.cpp) -->\n";
+// The README's copy of a generated table: between a begin line naming it and the end line.
+struct Block {
+  std::string name;  // "gridworld" or "car-following"
+  std::vector<KeyRow> (*rows)();
+};
+
 const std::string kEnd = "<!-- end of the generated table -->\n";
 
-TEST(KeyTable, TheReadmesGridworldTableIsTheGeneratedOne) {
+std::string begin_line(const Block& b) { return "<!-- generated: the " + b.name + " key table (config/key_table.h) -->\n"; }
+
+class ReadmeTable : public testing::TestWithParam<Block> {};
+
+TEST_P(ReadmeTable, IsTheGeneratedOne) {
   const std::string path = std::string(SATSIM_SOURCE_DIR) + "/scenarios/README.md";
   std::stringstream ss;
   ss << std::ifstream(path).rdbuf();
-  const std::string text = ss.str();
-  const std::size_t begin = text.find(kBegin), end = text.find(kEnd);
-  ASSERT_NE(begin, std::string::npos) << path << " has no line " << kBegin;
-  ASSERT_NE(end, std::string::npos) << path << " has no line " << kEnd;
-  const std::string generated = key_table_markdown(gridworld_key_rows());
-  const std::string in_readme = text.substr(begin + kBegin.size(), end - begin - kBegin.size());
+  const std::string text = ss.str(), begin_text = begin_line(GetParam());
+  const std::size_t begin = text.find(begin_text);
+  ASSERT_NE(begin, std::string::npos) << path << " has no line " << begin_text;
+  const std::size_t from = begin + begin_text.size(), end = text.find(kEnd, from);
+  ASSERT_NE(end, std::string::npos) << path << " has no line " << kEnd << " after " << begin_text;
+  const std::string generated = key_table_markdown(GetParam().rows());
+  const std::string in_readme = text.substr(from, end - from);
   if (in_readme != generated && std::getenv("SATSIM_UPDATE_KEY_TABLES") != nullptr) {
-    std::ofstream(path, std::ios::binary) << text.substr(0, begin + kBegin.size()) << generated << text.substr(end);
-    GTEST_SKIP() << "rewrote the table in " << path;
+    std::ofstream(path, std::ios::binary) << text.substr(0, from) << generated << text.substr(end);
+    GTEST_SKIP() << "rewrote the " << GetParam().name << " table in " << path;
   }
-  EXPECT_EQ(in_readme, generated) << "scenarios/README.md's gridworld key table is not the generated one; rewrite "
-                                     "it with SATSIM_UPDATE_KEY_TABLES=1 build/tests/config/config_test "
-                                     "--gtest_filter=KeyTable.*";
+  EXPECT_EQ(in_readme, generated) << "scenarios/README.md's " << GetParam().name
+                                  << " key table is not the generated one; rewrite it with "
+                                     "SATSIM_UPDATE_KEY_TABLES=1 build/tests/config/config_test "
+                                     "--gtest_filter='*ReadmeTable*'";
 }
+
+INSTANTIATE_TEST_SUITE_P(KeyTable, ReadmeTable,
+                         testing::Values(Block{"gridworld", gridworld_key_rows},
+                                         Block{"car-following", following_key_rows}),
+                         [](const testing::TestParamInfo<Block>& p) {
+                           return p.param.name == "gridworld" ? std::string("gridworld") : std::string("car_following");
+                         });
 
 }  // namespace
 }  // namespace satsim::config
