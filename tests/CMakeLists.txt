@@ -28,9 +28,12 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/section5_study_tiny)
   set_tests_properties(section5_study_tiny PROPERTIES TIMEOUT 300)
   # tools/satisficing_detours.py on a three-cell world whose route and softmax trials are known by hand.
-  add_test(NAME satisficing_detours_tiny
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/satisficing_detours_test.py
-                   $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/satisficing_detours_tiny)
+  # It imports the satsim package, so only where the package is built (not in the sanitizer build).
+  if(SATSIM_BUILD_PYTHON)
+    add_test(NAME satisficing_detours_tiny
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/satisficing_detours_test.py
+                     $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/satisficing_detours_tiny)
+  endif()
 endif()
 
 # The installed C++ library: cmake --install into a temporary prefix, then a consumer project
