@@ -3,8 +3,6 @@
 #include <cctype>
 #include <string>
 
-#include "core/number_text.h"
-
 namespace satsim::config {
 namespace {
 
@@ -31,8 +29,6 @@ std::string powers_of_ten(const std::string& text) {
 }  // namespace
 
 std::string integer_text(long long v) { return powers_of_ten(std::to_string(v)); }
-
-std::string number_default_text(double v) { return shortest_number(v); }
 
 std::string range_with_powers(const Range& r) { return powers_of_ten(range_text(r)); }
 

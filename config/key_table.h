@@ -11,6 +11,7 @@
 
 #include "config/fields.h"
 #include "config/toml_reader.h"
+#include "core/number_text.h"
 
 namespace satsim::config {
 
@@ -65,11 +66,9 @@ std::string admitted_text(const Field<S>& f) {
   return "";
 }
 
-std::string number_default_text(double v);
-
 template <class S>
 std::string default_text(const S& defaults, const Field<S>& f) {
-  if (const auto* m = std::get_if<double S::*>(&f.member)) return number_default_text(defaults.*(*m));
+  if (const auto* m = std::get_if<double S::*>(&f.member)) return shortest_number(defaults.*(*m));
   if (const auto* i = std::get_if<int S::*>(&f.member)) return std::to_string(defaults.*(*i));
   return defaults.*std::get<bool S::*>(f.member) ? "true" : "false";
 }

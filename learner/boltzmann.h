@@ -36,8 +36,6 @@ class GreedySoftmax {
  public:
   explicit GreedySoftmax(double greedy_probability);
 
-  double greedy_probability() const { return p_; }
-
   // beta with which the greedy actions' total Boltzmann probability is p; 0 when the
   // distribution is uniform (p <= m/n), +infinity when p = 1.
   double inverse_temperature(std::span<const double> values) const;

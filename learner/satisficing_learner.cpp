@@ -1,5 +1,8 @@
 #include "learner/satisficing_learner.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace satsim::learner {
 namespace {
 
@@ -35,14 +38,14 @@ ActionId SatisficingLearner::explore(StateId s, Rng& rng) {
 ActionId SatisficingLearner::test_action(StateId s, Rng& rng) const { return pick(strongly_satisficing(s), rng); }
 
 ActionId SatisficingLearner::largest_margin_action(StateId s, Rng& rng) const {
-  const ActionMask set = strongly_satisficing(s);
   const ActionValues muA = mu_A(s), muR = mu_R(s);
-  double best = 0.0;
-  bool first = true;
-  for (ActionId a = 0; a < num_actions(); ++a)
-    if (contains(set, a) && (first || muA[a] - muR[a] > best)) best = muA[a] - muR[a], first = false;
+  const std::size_t n = num_actions();
+  const ActionMask set = strongly_satisficing_set({muA.data(), n}, {muR.data(), n}, params_.caution_q);
+  double best = -std::numeric_limits<double>::infinity();
+  for (ActionId a = 0; a < n; ++a)
+    if (contains(set, a)) best = std::max(best, muA[a] - muR[a]);
   ActionMask top = 0;
-  for (ActionId a = 0; a < num_actions(); ++a)
+  for (ActionId a = 0; a < n; ++a)
     if (contains(set, a) && muA[a] - muR[a] == best) top |= ActionMask{1} << a;
   return pick(top, rng);
 }
