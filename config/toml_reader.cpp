@@ -431,11 +431,6 @@ double Section::number(std::string_view key, double fallback, Range range) {
   fail(key, "must be a number, got " + type_name(*n));
 }
 
-double Section::required_number(std::string_view key, Range range) {
-  if (!has(key)) fail(key, "is required");
-  return number(key, 0.0, range);
-}
-
 std::int64_t Section::integer(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return fallback;

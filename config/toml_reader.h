@@ -92,7 +92,6 @@ class Section {
 
   // Number (integers are accepted), finite, within range. Default when absent.
   double number(std::string_view key, double fallback, Range range = {});
-  double required_number(std::string_view key, Range range = {});
   std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max);
   bool boolean(std::string_view key, bool fallback);
   std::string text(std::string_view key, std::string fallback);

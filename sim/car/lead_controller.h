@@ -30,7 +30,6 @@ class LeadController {
   // Pedals for the step starting at time_s, given the lead's state at that time.
   VehicleControls control(const LeadProfile& profile, double time_s, const VehicleState& lead);
 
-  double integral_mps() const { return integral_mps_; }
   void reset() { integral_mps_ = 0.0; }
 
  private:
