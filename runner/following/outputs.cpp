@@ -10,6 +10,7 @@
 #include "learner/satisficing_sets.h"
 #include "render/car_scene.h"
 #include "render/episode.h"
+#include "runner/following/checkpoint.h"
 #include "runner/following/episode_pictures.h"
 #include "runner/following/figures.h"
 #include "runner/following/report.h"
@@ -267,11 +268,8 @@ OutputSet following_outputs(const config::FollowingScenario& s, const FollowingR
   if (r.training) out.add("logs/train.csv", r.training->log_csv);
   for (const SubjectResult& sr : r.subjects) {
     if (!s.output.segment_logs) break;
-    char name[64];
-    std::snprintf(name, sizeof name, "logs/subject_%02d_haptic.csv", sr.profile.index);
-    out.add(name, sr.haptic_log);
-    std::snprintf(name, sizeof name, "logs/subject_%02d_passive.csv", sr.profile.index);
-    out.add(name, sr.passive_log);
+    out.add(subject_log_name(sr.profile.index, true), sr.haptic_log);
+    out.add(subject_log_name(sr.profile.index, false), sr.passive_log);
   }
   std::vector<std::string> pictures;
   if (s.output.figures) {
