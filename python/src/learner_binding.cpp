@@ -17,6 +17,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "config/gridworld_fields.h"
 #include "core/did_you_mean.h"
 #include "core/rng.h"
 #include "learner/algorithm.h"
@@ -37,10 +38,15 @@ namespace {
 using learner::Algorithm;
 using learner::LearnerParams;
 
+// The learner.* keys of a scenario file (config/gridworld_fields.h) are the keyword
+// arguments, with their names and meanings; alpha, read beside the list there, is "paper"
+// or a number.
 const std::vector<std::string>& param_names() {
-  static const std::vector<std::string> names{"gamma",       "alpha",       "tremble_H",     "tremble_decay",
-                                              "caution_q",   "greedy_probability", "temperature", "epsilon",
-                                              "initial_value", "q_initial_value"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"alpha"};
+    for (const auto& f : config::kGridLearnerFields) n.emplace_back(f.key);
+    return n;
+  }();
   return names;
 }
 
@@ -51,7 +57,9 @@ double number(py::handle v, const std::string& cls, const std::string& key) {
   return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
 }
 
-// The learner.* keys of a scenario file as keyword arguments; alpha is "paper" or a number.
+// Each kGridLearnerFields member is a double of LearnerParams.
+double LearnerParams::* member_of(const config::Field<LearnerParams>& f) { return std::get<double LearnerParams::*>(f.member); }
+
 LearnerParams params_from(const py::kwargs& kw, const std::string& cls) {
   LearnerParams p;
   for (auto item : kw) {
@@ -66,19 +74,17 @@ LearnerParams params_from(const py::kwargs& kw, const std::string& cls) {
         p.alpha.kind = learner::AlphaSchedule::Kind::Constant;
         p.alpha.constant_alpha = number(v, cls, key);
       }
-    } else if (key == "gamma") p.gamma = number(v, cls, key);
-    else if (key == "tremble_H") p.tremble_H = number(v, cls, key);
-    else if (key == "tremble_decay") p.tremble_decay = number(v, cls, key);
-    else if (key == "caution_q") p.caution_q = number(v, cls, key);
-    else if (key == "greedy_probability") p.greedy_probability = number(v, cls, key);
-    else if (key == "temperature") p.temperature = number(v, cls, key);
-    else if (key == "epsilon") p.epsilon = number(v, cls, key);
-    else if (key == "initial_value") p.initial_value = number(v, cls, key);
-    else if (key == "q_initial_value") p.q_initial_value = number(v, cls, key);
-    else
+      continue;
+    }
+    const auto& fields = config::kGridLearnerFields;
+    const auto* f = std::find_if(fields.begin(), fields.end(), [&](const auto& field) { return field.key == key; });
+    if (f == fields.end()) {
+      std::string all;
+      for (const auto& name : param_names()) all += (all.empty() ? "" : ", ") + name;
       throw py::type_error(cls + "(): unknown keyword argument '" + key + "'" + did_you_mean(key, param_names()) +
-                           " (learner parameters: gamma, alpha, tremble_H, tremble_decay, caution_q, "
-                           "greedy_probability, temperature, epsilon, initial_value, q_initial_value)");
+                           " (learner parameters: " + all + ")");
+    }
+    p.*member_of(*f) = number(v, cls, key);
   }
   if (const auto problem = learner::check_params(p))
     throw py::value_error(cls + ": " + problem->key + ": " + problem->message);
@@ -87,17 +93,9 @@ LearnerParams params_from(const py::kwargs& kw, const std::string& cls) {
 
 py::dict params_dict(const LearnerParams& p) {
   py::dict d;
-  d["gamma"] = p.gamma;
   if (p.alpha.kind == learner::AlphaSchedule::Kind::PaperDecay) d["alpha"] = "paper";
   else d["alpha"] = p.alpha.constant_alpha;
-  d["tremble_H"] = p.tremble_H;
-  d["tremble_decay"] = p.tremble_decay;
-  d["caution_q"] = p.caution_q;
-  d["greedy_probability"] = p.greedy_probability;
-  d["temperature"] = p.temperature;
-  d["epsilon"] = p.epsilon;
-  d["initial_value"] = p.initial_value;
-  d["q_initial_value"] = p.q_initial_value;
+  for (const auto& f : config::kGridLearnerFields) d[py::str(std::string(f.key))] = p.*member_of(f);
   return d;
 }
 
