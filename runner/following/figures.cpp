@@ -9,7 +9,7 @@
 #include "learner/satisficing_sets.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/statistics.h"
 #include "sim/car/sensors.h"
 #include "sim/car/step_log.h"

@@ -1,7 +1,7 @@
 #include "runner/following/report.h"
 
 #include "runner/following/figures.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/statistics.h"
 
 namespace satsim::runner {

@@ -7,7 +7,7 @@
 
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/wilson_interval.h"
 
 namespace satsim::runner {

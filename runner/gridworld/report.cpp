@@ -1,7 +1,7 @@
 #include "runner/gridworld/report.h"
 
 #include "runner/gridworld/figures.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/wilson_interval.h"
 
 namespace satsim::runner {

@@ -15,7 +15,6 @@
 #include "core/number_text.h"
 #include "runner/gridworld/outputs.h"
 #include "runner/output/output_set.h"
-#include "runner/stats/report_text.h"
 #include "runner/stats/statistics.h"
 
 namespace satsim::runner {

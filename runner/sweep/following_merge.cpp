@@ -8,7 +8,7 @@
 
 #include "core/csv.h"
 #include "core/input_error.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/statistics.h"
 #include "runner/stats/wilcoxon.h"
 #include "runner/sweep/figures.h"

@@ -10,7 +10,7 @@
 #include "core/csv.h"
 #include "core/input_error.h"
 #include "runner/gridworld/converged_to.h"
-#include "runner/stats/report_text.h"
+#include "core/number_text.h"
 #include "runner/stats/statistics.h"
 #include "runner/sweep/figures.h"
 #include "runner/sweep/gridworld_results.h"

@@ -24,8 +24,6 @@ target_sources(sweep_test PRIVATE paper/sweeps_test.cpp sweep/results_test.cpp s
 target_sources(sweep_test PRIVATE output/run_folder_test.cpp)
 # The merge command a sharded sweep prints (runner/sweep/merge_hint.h).
 target_sources(sweep_test PRIVATE sweep/merge_hint_test.cpp)
-# The number format of the sweep and bench reports (runner/stats/report_text.h).
-target_sources(sweep_test PRIVATE stats/report_text_test.cpp)
 # Sweep runs on the worker pool: each run's share of the threads, lending to the last runs, progress; the sweep ETA.
 target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
 # Which runs of a shard are left to run (runner/sweep/runs.h), for either mode.
