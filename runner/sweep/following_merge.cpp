@@ -187,16 +187,7 @@ SweepTables merge_following_sweep(const SweepPlan& plan, const std::vector<std::
   }
 
   const Grouping g = group_runs(plan);
-  std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " car-following runs";
-  if (!plan.axes.empty()) {
-    md += " over";
-    for (const auto& a : plan.axes) md += " `" + a + "`" + (&a == &plan.axes.back() ? "" : ",");
-  }
-  md += "; " + std::to_string(plan.seeds) + " seed" + (plan.seeds == 1 ? "" : "s") + " per configuration";
-  if (!plan.paired.empty()) {
-    md += "; paired axes (shared seeds):";
-    for (const auto& p : plan.paired) md += " `" + p + "`";
-  }
+  std::string md = sweep_report_heading(plan, "car-following runs", "shared seeds");
   md += ".\n\nA configuration is the runs that differ only by seed. Columns: the number of runs *n*, mean, sample "
         "sd and the 95 % interval of the mean (Student t) of each metric across seeds (summary.json's definitions; "
         "a metric a run leaves undefined, such as danger_reduction without passive danger, is not counted in *n*).\n\n"

@@ -138,16 +138,7 @@ SweepTables merge_gridworld_sweep(const SweepPlan& plan, const std::vector<std::
       if (auto it = configs.find(config_key + "\x1e" + algorithm); it != configs.end()) it->second.reached.push_back(fraction);
   }
 
-  std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " runs";
-  if (!plan.axes.empty()) {
-    md += " over";
-    for (const auto& a : plan.axes) md += " `" + a + "`" + (&a == &plan.axes.back() ? "" : ",");
-  }
-  md += "; " + std::to_string(plan.seeds) + " seed" + (plan.seeds == 1 ? "" : "s") + " per configuration";
-  if (!plan.paired.empty()) {
-    md += "; paired axes (shared worlds and seeds):";
-    for (const auto& p : plan.paired) md += " `" + p + "`";
-  }
+  std::string md = sweep_report_heading(plan, "runs", "shared worlds and seeds");
   md += ".\n\nStatistics are over units: one world of one run, its learners pooled (the steady state and "
         "convergence epoch of the world's mean learning curve). Columns: mean, sample sd, and the 95 % interval "
         "of the mean (Student t). Convergence is over the units that converged (`conv n`); `reached` is the "

@@ -222,4 +222,18 @@ SweepPlan read_plan_toml(std::string_view text, const std::string& file) {
   return plan;
 }
 
+std::string sweep_report_heading(const SweepPlan& plan, const std::string& runs_noun, const std::string& shared) {
+  std::string md = "# Sweep: " + plan.name + "\n\n" + std::to_string(plan.runs.size()) + " " + runs_noun;
+  if (!plan.axes.empty()) {
+    md += " over";
+    for (const auto& a : plan.axes) md += " `" + a + "`" + (&a == &plan.axes.back() ? "" : ",");
+  }
+  md += "; " + std::to_string(plan.seeds) + " seed" + (plan.seeds == 1 ? "" : "s") + " per configuration";
+  if (!plan.paired.empty()) {
+    md += "; paired axes (" + shared + "):";
+    for (const auto& p : plan.paired) md += " `" + p + "`";
+  }
+  return md;
+}
+
 }  // namespace satsim::runner

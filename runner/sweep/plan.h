@@ -67,6 +67,11 @@ Shard parse_shard(const std::string& text);
 // The plan as TOML text (written to DIR/sweep_plan.toml) and back. Reading checks
 // the structure and throws InputError naming `file`.
 std::string plan_toml(const SweepPlan& plan);
+
+// The first lines of a sweep's report.md: "# Sweep: <name>", then "<n> <runs_noun> over `a`,
+// `b`; <k> seeds per configuration; paired axes (<shared>): `p`." (no "over" without axes,
+// no paired clause without paired axes), without the final period and newline.
+std::string sweep_report_heading(const SweepPlan& plan, const std::string& runs_noun, const std::string& shared);
 SweepPlan read_plan_toml(std::string_view text, const std::string& file);
 
 }  // namespace satsim::runner

@@ -158,5 +158,18 @@ TEST(SweepPlan, ShippedSweepsExpandAndValidate) {
   }
 }
 
+TEST(SweepPlan, ReportHeadingNamesTheRunsAxesSeedsAndPairedAxes) {
+  SweepPlan p;
+  p.name = "demo";
+  p.runs.resize(3);
+  EXPECT_EQ(sweep_report_heading(p, "runs", "shared seeds"), "# Sweep: demo\n\n3 runs; 1 seed per configuration");
+  p.axes = {"world.rc", "learner.algorithms"};
+  p.paired = {"learner.algorithms"};
+  p.seeds = 2;
+  EXPECT_EQ(sweep_report_heading(p, "car-following runs", "shared seeds"),
+            "# Sweep: demo\n\n3 car-following runs over `world.rc`, `learner.algorithms`; 2 seeds per configuration; "
+            "paired axes (shared seeds): `learner.algorithms`");
+}
+
 }  // namespace
 }  // namespace satsim::runner
