@@ -14,6 +14,7 @@ satsim_add_test(render_test
     line_chart_test.cpp
     axis_ticks_test.cpp
     policy_map_test.cpp
+    chart_ink_test.cpp
     episode_test.cpp
     gridworld_picture_test.cpp
     determinism_test.cpp
