@@ -202,8 +202,8 @@ inline constexpr std::array kFollowingLearnerParamFields{
     number("tremble_H", &learner::LearnerParams::tremble_H, at_least(0.0), "",
         "H, the tremble's scale at the start; 0 = no tremble"),
     number("tremble_decay", &learner::LearnerParams::tremble_decay, open_closed(0.0, 1.0), "", "H_t = H decay^t"),
-    number("caution_q", &learner::LearnerParams::caution_q, above(0.0), "", "satisficing means mu_A >= q mu_R"),
-    number("initial_value", &learner::LearnerParams::initial_value, above(0.0), "", "G = L at start"),
+    number("caution_q", &learner::LearnerParams::caution_q, at_least(0.0), "", "satisficing means mu_A >= q mu_R"),
+    number("initial_value", &learner::LearnerParams::initial_value, at_least(0.0), "", "G = L at start"),
 };
 inline constexpr std::array kDecisionFields{
     number("train_hold_s", &FollowingLearnerSpec::train_hold_s, closed(0.0, 60.0), "s",

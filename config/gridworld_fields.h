@@ -53,7 +53,7 @@ inline constexpr std::array kGridLearnerFields{
     number("tremble_H", &learner::LearnerParams::tremble_H, at_least(0.0), "", "H, the tremble's scale at epoch 0; 0 = no tremble"),
     number("tremble_decay", &learner::LearnerParams::tremble_decay, open_closed(0.0, 1.0), "",
            "H_t = H decay^t, t = epoch"),
-    number("caution_q", &learner::LearnerParams::caution_q, above(0.0), "", "satisficing means mu_A >= q mu_R"),
+    number("caution_q", &learner::LearnerParams::caution_q, at_least(0.0), "", "satisficing means mu_A >= q mu_R"),
     number("greedy_probability", &learner::LearnerParams::greedy_probability, open_closed(0.0, 1.0), "probability",
            "softmax, normalized_softmax"),
     number("temperature", &learner::LearnerParams::temperature, above(0.0), "", "boltzmann, normalized_boltzmann"),

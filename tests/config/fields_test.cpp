@@ -127,7 +127,7 @@ TEST(Fields, EveryEndOfAFieldsRangeLoads) {
       // give_way_share + resist_share at most 1 (defaults sum to more than 0)
       "drivers.population.give_way_share = 1",
       "drivers.population.resist_share = 1",
-      // max_hold_s (default 30 s) 0 or at least both holds
+      // max_hold_s (default 3 s) 0 or at least both holds
       "learner.train_hold_s = 60",
       "learner.test_hold_s = 60",
       // pictures fit worlds up to 1008 x 1016 cells

@@ -125,5 +125,11 @@ TEST(FollowingFields, KeysByHand) {
   EXPECT_EQ(d.hi, 2.2);
 }
 
+TEST(FollowingFields, LearnerKeysHaveTheLearnersOwnRanges) {
+  // One range per key: what the scenario reader admits, learner::check_params admits too,
+  // and nothing more (caution_q and initial_value once differed between the two).
+  EXPECT_EQ(test::learner_range_problems(kFollowingLearnerParamFields), std::vector<std::string>{});
+}
+
 }  // namespace
 }  // namespace satsim::config

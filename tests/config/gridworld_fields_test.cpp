@@ -70,5 +70,11 @@ TEST(GridworldFields, KeysByHand) {
   EXPECT_EQ(field_summary(s, field(kGridOutputFields, "pictures")), "bool | true");
 }
 
+TEST(GridworldFields, LearnerKeysHaveTheLearnersOwnRanges) {
+  // One range per key: what the scenario reader admits, learner::check_params admits too,
+  // and nothing more (caution_q and initial_value once differed between the two).
+  EXPECT_EQ(test::learner_range_problems(kGridLearnerFields), std::vector<std::string>{});
+}
+
 }  // namespace
 }  // namespace satsim::config

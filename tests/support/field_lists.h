@@ -3,6 +3,7 @@
 // ask of each list, each answer naming the keys at fault so a failure says where to look.
 
 #include <array>
+#include <cmath>
 #include <initializer_list>
 #include <map>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "config/fields.h"
 #include "core/number_text.h"
+#include "learner/learner_params.h"
 #include "tests/support/input_error_of.h"
 
 namespace satsim::test {
@@ -85,6 +87,36 @@ std::string field_summary(const S& s, const config::Field<S>& f) {
   };
   const std::string head = std::string(f.unit) + " | " + std::visit(Text{s}, f.member);
   return std::holds_alternative<bool S::*>(f.member) ? head : head + " | " + config::range_text(f.range);
+}
+
+// "key: ..." for each end of a learner key's range where the scenario reader and the
+// learner's own check (learner::check_params, which the Python package uses) disagree: the
+// first value inside the reader's range must pass the check, the last one outside must fail
+// it naming the key. Ends at +-1e300 mean unbounded and are not probed.
+template <std::size_t N>
+std::vector<std::string> learner_range_problems(const std::array<config::Field<learner::LearnerParams>, N>& fields) {
+  std::vector<std::string> problems;
+  for (const auto& f : fields) {
+    const auto member = std::get<double learner::LearnerParams::*>(f.member);
+    auto probe = [&](double inside, double outside, const char* end) {
+      learner::LearnerParams p;
+      p.*member = inside;
+      if (learner::check_params(p)) problems.push_back(std::string(f.key) + ": the learner refuses " + end + " " + shortest_number(inside));
+      p.*member = outside;
+      const auto problem = learner::check_params(p);
+      if (!problem || problem->key != f.key)
+        problems.push_back(std::string(f.key) + ": the learner takes " + shortest_number(outside) + ", outside the reader's " + config::range_text(f.range));
+    };
+    if (f.range.min > -1e300) {
+      const double inside = f.range.min_open ? std::nextafter(f.range.min, INFINITY) : f.range.min;
+      probe(inside, f.range.min_open ? f.range.min : std::nextafter(f.range.min, -INFINITY), "the reader's lowest");
+    }
+    if (f.range.max < 1e300) {
+      const double inside = f.range.max_open ? std::nextafter(f.range.max, -INFINITY) : f.range.max;
+      probe(inside, f.range.max_open ? f.range.max : std::nextafter(f.range.max, INFINITY), "the reader's highest");
+    }
+  }
+  return problems;
 }
 
 }  // namespace satsim::test
