@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -83,9 +84,11 @@ std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMo
   if (!line->enabled()) return {};
   return [line](const runner::SweepProgress& p) {
     const std::string runs = "(" + std::to_string(p.done) + "/" + std::to_string(p.pending) + " runs)";
-    if (p.learners_total > 0)  // within a run too: a gridworld sweep counts learners
-      line->show(p.done == p.pending ? p.learners_total : p.learners_done, p.learners_total, "learners", p.eta_s,
-                 runs);
+    // Within a run too: a gridworld sweep counts learners. Its 100 % line is the last one a
+    // line shows, so it waits for the last run to be written, not for its last learner.
+    if (p.learners_total > 0)
+      line->show(p.done == p.pending ? p.learners_total : std::min(p.learners_done, p.learners_total - 1),
+                 p.learners_total, "learners", p.eta_s, runs);
     else
       line->show(p.done, p.pending, "runs");
   };

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -43,6 +44,20 @@ TEST(SweepProgress, AGridworldSweepEndsOnAllItsLearners) {
             "  40/40 learners (3/3 runs)  100.0%  0 learners/min  elapsed 0s  eta 0s\n");
   // Before the end a log waits kLogIntervalS for its first line.
   EXPECT_EQ(first_report(ProgressMode::Always, progress(1, 3, 10, 40)), "");
+}
+
+TEST(SweepProgress, AllLearnersCountedBeforeTheLastRunIsWrittenIsNotTheEnd) {
+  // Every learner finished, one run still writing its outputs: no 100 % line yet (a log
+  // waits), and the end, when it comes, says every run.
+  testing::internal::CaptureStderr();
+  if (const auto line = sweep_progress_line(ProgressMode::Always)) {
+    line(progress(2, 3, 40, 40));
+    line(progress(3, 3, 40, 40));
+  }
+  const std::string out = testing::internal::GetCapturedStderr();
+  // One line; its rate depends on the clock between the two reports, so only its start is fixed.
+  EXPECT_EQ(out.rfind("  40/40 learners (3/3 runs)  100.0%  ", 0), 0u) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
 TEST(SweepProgress, ACarFollowingSweepCountsRuns) {
