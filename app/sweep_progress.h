@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/progress_line.h"
-#include "runner/sweep/gridworld_runs.h"
+#include "runner/sweep/runs.h"
 
 namespace satsim::app {
 
