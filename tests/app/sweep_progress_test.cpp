@@ -22,12 +22,7 @@ std::string first_report(ProgressMode mode, const runner::SweepProgress& p) {
 
 runner::SweepProgress progress(std::size_t done, std::size_t pending, std::size_t learners_done,
                                std::size_t learners_total) {
-  runner::SweepProgress p;
-  p.done = done;
-  p.pending = pending;
-  p.learners_done = learners_done;
-  p.learners_total = learners_total;
-  return p;
+  return {.done = done, .pending = pending, .learners_done = learners_done, .learners_total = learners_total};
 }
 
 TEST(SweepProgress, NothingWhenNeverNorOnAutoOffATerminal) {
