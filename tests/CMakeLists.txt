@@ -27,6 +27,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/section5_study_test.py
                    $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/section5_study_tiny)
   set_tests_properties(section5_study_tiny PROPERTIES TIMEOUT 300)
+  # tools/bench_status.py on a Section 4.4 bench with one run finished, one stopped and four not started.
+  add_test(NAME bench_status_tiny
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_status_test.py
+                   $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/bench_status_tiny)
   # tools/satisficing_detours.py on a three-cell world whose route and softmax trials are known by hand.
   # It imports the satsim package, so only where the package is built (not in the sanitizer build).
   if(SATSIM_BUILD_PYTHON)
