@@ -58,7 +58,9 @@ double number(py::handle v, const std::string& cls, const std::string& key) {
 }
 
 // Each kGridLearnerFields member is a double of LearnerParams.
-double LearnerParams::* member_of(const config::Field<LearnerParams>& f) { return std::get<double LearnerParams::*>(f.member); }
+double LearnerParams::*member_of(const config::Field<LearnerParams>& f) {
+  return std::get<double LearnerParams::*>(f.member);
+}
 
 LearnerParams params_from(const py::kwargs& kw, const std::string& cls) {
   LearnerParams p;

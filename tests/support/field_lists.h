@@ -94,18 +94,21 @@ std::string field_summary(const S& s, const config::Field<S>& f) {
 // first value inside the reader's range must pass the check, the last one outside must fail
 // it naming the key. Ends at +-1e300 mean unbounded and are not probed.
 template <std::size_t N>
-std::vector<std::string> learner_range_problems(const std::array<config::Field<learner::LearnerParams>, N>& fields) {
+std::vector<std::string> learner_range_problems(
+    const std::array<config::Field<learner::LearnerParams>, N>& fields) {
   std::vector<std::string> problems;
   for (const auto& f : fields) {
     const auto member = std::get<double learner::LearnerParams::*>(f.member);
     auto probe = [&](double inside, double outside, const char* end) {
       learner::LearnerParams p;
       p.*member = inside;
-      if (learner::check_params(p)) problems.push_back(std::string(f.key) + ": the learner refuses " + end + " " + shortest_number(inside));
+      if (learner::check_params(p))
+        problems.push_back(std::string(f.key) + ": the learner refuses " + end + " " + shortest_number(inside));
       p.*member = outside;
       const auto problem = learner::check_params(p);
       if (!problem || problem->key != f.key)
-        problems.push_back(std::string(f.key) + ": the learner takes " + shortest_number(outside) + ", outside the reader's " + config::range_text(f.range));
+        problems.push_back(std::string(f.key) + ": the learner takes " + shortest_number(outside) +
+                           ", outside the reader's " + config::range_text(f.range));
     };
     if (f.range.min > -1e300) {
       const double inside = f.range.min_open ? std::nextafter(f.range.min, INFINITY) : f.range.min;
