@@ -9,11 +9,7 @@ add_test(NAME satsim_help_cli
 add_test(NAME satsim_progress_cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/progress_cli_test.sh $<TARGET_FILE:satsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/progress_cli)
-# Where the tool finds its scenarios (app/data_dir.h): its source built into the test, as the tool has no library of it.
-target_sources(app_test PRIVATE data_dir_test.cpp ${PROJECT_SOURCE_DIR}/app/data_dir.cpp)
-target_link_libraries(app_test PRIVATE satsim_core)
-# What app/commands.h declares beside the subcommands, and a sweep's progress line (app/sweep_progress.h):
-# their sources built into the test as data_dir.cpp is, on the runner they call.
-target_sources(app_test PRIVATE commands_test.cpp sweep_progress_test.cpp ${PROJECT_SOURCE_DIR}/app/run_command.cpp
-               ${PROJECT_SOURCE_DIR}/app/sweep_command.cpp)
-target_link_libraries(app_test PRIVATE satsim_runner)
+# Where the tool finds its scenarios (app/data_dir.h), what app/commands.h declares beside the
+# subcommands, and a sweep's progress line (app/sweep_progress.h), from the tool's own library.
+target_sources(app_test PRIVATE data_dir_test.cpp commands_test.cpp sweep_progress_test.cpp)
+target_link_libraries(app_test PRIVATE satsim_commands)
