@@ -81,20 +81,21 @@ ProgressLine ProgressLine::on_stderr(ProgressMode mode) {
 }
 
 void ProgressLine::show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s,
-                        const std::string& note) {
+                        const std::string& note, std::size_t carried) {
   if (!enabled_ || finished_) return;
   const double now = clock_();
+  const std::size_t made = done - std::min(done, carried);  // by this process
   if (!started_) {
     started_ = true;
     start_ = last_line_ = now;
-    first_done_ = done;
+    first_gained_ = made;
   }
   const bool last = done >= total;
   if (!terminal_ && !last && now - last_line_ < kLogIntervalS) return;
   last_line_ = now;
   finished_ = last;
   const double elapsed = now - start_;
-  const std::size_t gained = done - std::min(done, first_done_);
+  const std::size_t gained = made - std::min(made, first_gained_);
   const double rate = elapsed > 0 ? static_cast<double>(gained) / elapsed : 0;  // per second
   if (!eta_s && gained > 0) eta_s = static_cast<double>(total - done) / rate;
   char buf[256];

@@ -57,8 +57,10 @@ class ProgressLine {
   bool enabled() const { return enabled_; }
   // Shows `done` of `total` `unit`s ("learners"), then `note` ("(1/4 runs)") beside the
   // count but not in the rate; without `eta_s`, the ETA is from the mean rate since the first call.
+  // `carried` of `done` were finished before this process (a resumed checkpoint's): counted,
+  // but not in the rate, whenever they appear.
   void show(std::size_t done, std::size_t total, const std::string& unit, std::optional<double> eta_s = std::nullopt,
-            const std::string& note = "");
+            const std::string& note = "", std::size_t carried = 0);
 
  private:
   bool enabled_, terminal_;
@@ -66,7 +68,7 @@ class ProgressLine {
   std::function<void(const std::string&)> sink_;
   bool started_ = false, finished_ = false;
   double start_ = 0, last_line_ = 0;
-  std::size_t first_done_ = 0;
+  std::size_t first_gained_ = 0;  // done - carried at the first call
 };
 
 // "12s", "3.5min", "1.2h".

@@ -88,7 +88,7 @@ std::function<void(const runner::SweepProgress&)> sweep_progress_line(ProgressMo
     // line shows, so it waits for the last run to be written, not for its last learner.
     if (p.learners_total > 0)
       line->show(p.done == p.pending ? p.learners_total : std::min(p.learners_done, p.learners_total - 1),
-                 p.learners_total, "learners", p.eta_s, runs);
+                 p.learners_total, "learners", p.eta_s, runs, p.learners_resumed);
     else
       line->show(p.done, p.pending, "runs");
   };

@@ -60,7 +60,9 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   }
 
   std::atomic<std::uint64_t> steps{0};
-  std::atomic<std::size_t> learners_done{0};
+  // Learners finished by this call, and those resumed runs had finished before it: two
+  // counts, so that a reader of both never mistakes one for the other.
+  std::atomic<std::size_t> learners_made{0}, learners_resumed{0};
   std::size_t learners_total = 0;
   std::vector<SweepEta::Run> eta_runs;
   for (const Pending& p : pending) {
@@ -74,7 +76,8 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   if (options.progress)
     progress = [&](const SweepProgress& runs) {
       SweepProgress p = runs;
-      p.learners_done = learners_done.load();
+      p.learners_resumed = learners_resumed.load();
+      p.learners_done = p.learners_resumed + learners_made.load();
       p.learners_total = learners_total;
       p.eta_s = eta.eta_s();
       options.progress(p);
@@ -95,16 +98,22 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
               return decode_grid_checkpoint(f.payload, checkpoint_state_path(run_dir).string(),
                                             grid_checkpoint_shape(scenario));
             });
-        if (left) eo.resume = &*left;
-        std::size_t counted = 0;  // this run's learners in learners_done
+        std::size_t counted = 0;  // this run's learners in learners_made or learners_resumed
+        if (left) {
+          eo.resume = &*left;
+          counted = count_learners(*left).finished;
+          learners_resumed.fetch_add(counted);
+        }
         eta.start(k, seconds(), threads);
         eo.progress = [&](std::size_t done, std::size_t) {
-          learners_done.fetch_add(done - counted);
-          counted = done;
+          if (done > counted) {  // a resumed run's first reports are its checkpoint's learners
+            learners_made.fetch_add(done - counted);
+            counted = done;
+          }
           eta.report(k, done, seconds());
         };
         const auto results = run_grid_experiment(scenario, eo);
-        learners_done.fetch_add(learners_of(scenario) - counted);
+        learners_made.fetch_add(learners_of(scenario) - counted);
         auto files = gridworld_outputs(scenario, results);
         files.add("sweep_worlds.csv", worlds_csv(results));  // what merge reads: worlds.csv's text
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));

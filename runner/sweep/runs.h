@@ -27,6 +27,9 @@ struct SweepProgress {
   // Gridworld sweeps: learners finished and in all of this call's runs, so that progress
   // moves within a run too (0 and 0 for car-following sweeps).
   std::size_t learners_done = 0, learners_total = 0;
+  // Of learners_done: those a resumed run had finished before this call (its checkpoint's),
+  // so that a rate counts only what this call did.
+  std::size_t learners_resumed = 0;
   // Gridworld sweeps: seconds left, weighted by each algorithm's measured cost per learner
   // (runner/sweep/eta.h); empty until a learner has been measured, or for car-following.
   std::optional<double> eta_s = std::nullopt;

@@ -63,6 +63,23 @@ TEST(ProgressLine, ANoteStandsBesideTheCountNotInTheRate) {
             "\r  20/40 learners (1/4 runs)   50.0%  120 learners/min  elapsed 10s  eta 10s   ");
 }
 
+TEST(ProgressLine, LearnersCarriedFromACheckpointAreCountedButNotInTheRate) {
+  // A sweep resumed with 948 of 1000 learners in a checkpoint: its first report comes before
+  // the run has read the checkpoint (0 done), the next with the 948 and 10 more in 10 s.
+  Harness h(ProgressMode::Auto, true);
+  h.line.show(0, 1000, "learners");
+  h.now = 10;
+  h.line.show(958, 1000, "learners", std::nullopt, "", 948);
+  EXPECT_EQ(h.text.substr(h.text.rfind('\r')), "\r  958/1000 learners   95.8%  60 learners/min  elapsed 10s  eta 42s   ");
+  // Carried learners already there at the first report do not count either.
+  Harness again(ProgressMode::Auto, true);
+  again.line.show(948, 1000, "learners", std::nullopt, "", 948);
+  again.now = 10;
+  again.line.show(950, 1000, "learners", std::nullopt, "", 948);
+  EXPECT_EQ(again.text.substr(again.text.rfind('\r')),
+            "\r  950/1000 learners   95.0%  12 learners/min  elapsed 10s  eta 4.2min   ");
+}
+
 TEST(LearnerEta, WeightsTheLearnersLeftByEachAlgorithmsMeasuredCost) {
   // 3 algorithms of 4 learners. The first costs 1 s per learner, the second 5 s.
   LearnerEta eta(3, 4);

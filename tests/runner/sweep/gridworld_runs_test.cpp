@@ -6,8 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 
 #include "core/atomic_file.h"
+#include "core/stop_request.h"
+#include "runner/gridworld/checkpoint.h"
+#include "runner/gridworld/experiment.h"
 #include "runner/mode_dispatch.h"
 #include "runner/sweep/gridworld_runs.h"
 #include "tests/support/scratch_dir.h"
@@ -101,6 +105,56 @@ TEST(SweepExecution, FinishedRunsAreNotRunAgain) {
   EXPECT_NE(read_file(run0 / "curve.csv"), "left alone\n");
   EXPECT_EQ(read_file(run0 / "done"), run_marker(t.plan.runs[0], config::ScenarioSpec(t.scenarios[0])));
   EXPECT_EQ(run_marker(t.plan.runs[0], config::ScenarioSpec(t.scenarios[0])).substr(0, 22), "run = \"r0000-1eaae198\"");
+}
+
+TEST(SweepExecution, AResumedRunsCheckpointedLearnersAreReportedAsResumed) {
+  // Run 0 stopped after its first learner, as a killed sweep leaves it: its checkpoint in
+  // its run folder. Its learners are long enough (4000 epochs each, one worker) that the
+  // stop, asked for when the first has finished, finds the others unfinished.
+  const fs::path dir = fresh_dir("resumed_progress");
+  fs::create_directories(dir);
+  const fs::path file = dir / "resumed.toml";
+  write_file_atomic(file, "base = \"" + std::string(SATSIM_SOURCE_DIR) + "/scenarios/paper/section4_3.toml\"\n"
+                          "name = \"resumed\"\nseeds = 2\n[set]\n\"world.random.width\" = 6\n"
+                          "\"world.random.height\" = 6\n\"world.random.worlds\" = 1\n\"world.random.obstacles\" = 2\n"
+                          "\"experiment.learners\" = 8\n\"experiment.epochs\" = 4000\n\"experiment.test_every\" = 1000\n"
+                          "\"learner.algorithms\" = [\"satisficing\"]\n\"output.pictures\" = false\n");
+  const SweepSpec spec = read_sweep_file(file);
+  const SweepPlan plan = expand_sweep(spec);
+  const std::vector<config::GridScenario> scenarios = load_gridworld_sweep_scenarios(spec, plan);
+  const fs::path run0 = dir / "out" / "runs" / plan.runs[0].id;
+  fs::create_directories(run0);
+  ExperimentOptions stop;
+  stop.threads = 1;
+  stop.checkpoint_out = run0;
+  stop.progress = [](std::size_t done, std::size_t) {
+    if (done >= 1) request_stop(SIGTERM);
+  };
+  EXPECT_THROW(run_grid_experiment(scenarios[0], stop), StopRequested);
+  clear_stop_request();
+  const auto left = checkpoint_left_in(run0, kGridworldMode, config::ScenarioSpec(scenarios[0]),
+                                       [&](const CheckpointFile& f) {
+                                         return decode_grid_checkpoint(f.payload, "checkpoint",
+                                                                       grid_checkpoint_shape(scenarios[0]));
+                                       });
+  ASSERT_TRUE(left);
+  const std::size_t resumed = count_learners(*left).finished;
+  ASSERT_GE(resumed, 1u);
+  ASSERT_LT(resumed, 8u);
+
+  SweepRunOptions o;
+  o.threads = 1;
+  std::vector<SweepProgress> seen;
+  o.progress = [&](const SweepProgress& p) { seen.push_back(p); };
+  EXPECT_EQ(run_sweep(plan, scenarios, dir / "out", o).ran, 2u);
+  ASSERT_FALSE(seen.empty());
+  for (const auto& p : seen) {
+    EXPECT_LE(p.learners_resumed, resumed);
+    EXPECT_LE(p.learners_resumed, p.learners_done);
+  }
+  // At the end: every learner counted once, the checkpoint's as resumed (not as made now).
+  EXPECT_EQ(seen.back().learners_resumed, resumed);
+  EXPECT_EQ(seen.back().learners_done, seen.back().learners_total);
 }
 
 TEST(SweepExecution, AnIncompleteOrForeignSweepDoesNotMerge) {
