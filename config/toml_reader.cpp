@@ -419,7 +419,11 @@ double Section::checked(std::string_view key, double value, Range range) const {
   if (!std::isfinite(value)) fail(key, "must be a finite number, got " + format_number(value));
   const bool low = range.min_open ? !(value > range.min) : !(value >= range.min);
   const bool high = range.max_open ? !(value < range.max) : !(value <= range.max);
-  if (low || high) fail(key, "must be " + range_text(range) + ", got " + format_number(value));
+  if (low || high) {  // "must be in [0, 1]" as for integers, or "must be >= 0"
+    const std::string text = range_text(range);
+    fail(key, "must be " + std::string(text[0] == '[' || text[0] == '(' ? "in " : "") + text + ", got " +
+                  format_number(value));
+  }
   return value;
 }
 

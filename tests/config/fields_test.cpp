@@ -184,7 +184,7 @@ TEST(Fields, ReadChecksTheRangeAndWriteGivesItBack) {
   Section bad_root = root_section(bad);
   auto bad_sec = bad_root.section("pedal");
   EXPECT_EQ(test::input_error_of([&] { read_fields(*bad_sec, p, kPedalFields); }),
-            "p.toml:2:12: pedal.travel_m: must be (0, 0.5], got 0.6");
+            "p.toml:2:12: pedal.travel_m: must be in (0, 0.5], got 0.6");
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(FollowingScenario, EveryShippedScenarioLoads) {
 TEST(FollowingScenario, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of("mode = \"cars\"\n"), "f.toml:1:8: mode: must be one of gridworld, car_following, got 'cars'");
   EXPECT_EQ(error_of(kMode + "[simulation]\ndt_s = 0.1\n"),
-            "f.toml:3:8: simulation.dt_s: must be (0, 0.05], got 0.1");
+            "f.toml:3:8: simulation.dt_s: must be in (0, 0.05], got 0.1");
   EXPECT_EQ(error_of(kMode + "[simulation]\ntrain_duration_s = \"long\"\n"),
             "f.toml:3:20: simulation.train_duration_s: must be a number, got a string");
   EXPECT_EQ(error_of(kMode + "[simulation]\ndt_s = 0.01\nphysics_hz = 100\n"),
@@ -81,14 +81,14 @@ TEST(FollowingScenario, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of(kMode + "[drivers.scripted]\ntime_s = [0]\npedal = [0.2]\n"),
             "f.toml:2:1: drivers.scripted: is only used with drivers.trainer = \"scripted\"");
   EXPECT_EQ(error_of(kMode + "[drivers]\ntrainer = \"scripted\"\n[drivers.scripted]\ntime_s = [0, 1]\npedal = [0.2, 1.5]\n"),
-            "f.toml:6:9: drivers.scripted.pedal: must be [0, 1], got 1.5");
+            "f.toml:6:9: drivers.scripted.pedal: must be in [0, 1], got 1.5");
   EXPECT_EQ(error_of(kMode + "[pedal]\nhaptic_forces_N = [0, 10]\n"),
             "f.toml:3:19: pedal.haptic_forces_N: must have 3 numbers, got 2");
   EXPECT_EQ(error_of(kMode + "[pedal]\nhaptic_forces_N = [5, 10, 25]\n"),
             "f.toml:3:19: pedal.haptic_forces_N: the first level is \"no force\" and must be 0");
   EXPECT_EQ(error_of(kMode + "[learner]\nalgorithm = \"softmax\"\n"),
             "f.toml:3:13: learner.algorithm: must be one of satisficing, got 'softmax'");
-  EXPECT_EQ(error_of(kMode + "[learner]\nalpha = 0\n"), "f.toml:3:9: learner.alpha: must be (0, 1], got 0");
+  EXPECT_EQ(error_of(kMode + "[learner]\nalpha = 0\n"), "f.toml:3:9: learner.alpha: must be in (0, 1], got 0");
   EXPECT_EQ(error_of(kMode + "[learner]\nheadway_edges_s = [1, 2, 3, 4, 5, 6, 8, 7]\n"),
             "f.toml:3:19: learner.headway_edges_s: must be strictly increasing");
   EXPECT_EQ(error_of(kMode + "[learner]\nmax_hold_s = 0.5\n"),
@@ -111,7 +111,7 @@ TEST(FollowingScenario, ErrorsNameFileLineColumnAndKey) {
 TEST(FollowingScenario, OverridesAreValidatedLikeTheFile) {
   EXPECT_EQ(load_text(kMode, {{"learner.gamma", "0.5"}}).learner.params.gamma, 0.5);
   EXPECT_EQ(load_text(kMode, {{"phases.test.subjects", "3"}}).phases.subjects, 3);
-  EXPECT_EQ(error_of(kMode, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be [0, 1], got 2");
+  EXPECT_EQ(error_of(kMode, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be in [0, 1], got 2");
   EXPECT_EQ(error_of(kMode, {{"learner.gama", "0.5"}}), "<command line>: learner.gama: unknown key (did you mean 'gamma'?)");
   EXPECT_EQ(error_of(kMode, {{"road.on_collision", "bounce"}}),
             "<command line>: road.on_collision: must be one of end_episode, reset_gap, got 'bounce'");
@@ -138,9 +138,9 @@ TEST(FollowingScenario, Section5DeparturesAreOffByDefaultAndRoundTrip) {
   EXPECT_EQ(error_of(kMode + "[learner]\nmin_tries_per_action = 101\n"),
             "f.toml:3:24: learner.min_tries_per_action: must be in [0, 100], got 101");
   EXPECT_EQ(error_of(kMode + "[reward]\ndanger_penalty = -1\n"),
-            "f.toml:3:18: reward.danger_penalty: must be [0, 1000000], got -1");
+            "f.toml:3:18: reward.danger_penalty: must be in [0, 1000000], got -1");
   EXPECT_EQ(error_of(kMode + "[phases.train]\ntime_headway_s = 6\n"),
-            "f.toml:3:18: phases.train.time_headway_s: must be [0, 5], got 6");
+            "f.toml:3:18: phases.train.time_headway_s: must be in [0, 5], got 6");
 }
 
 TEST(FollowingScenario, EffectiveScenarioRoundTripsExactly) {
@@ -165,15 +165,15 @@ TEST(FollowingScenario, ScriptedSettingsAreRangeCheckedAtTheirKeys) {
   const std::string trace = "time_s = [0, 1]\npedal = [0.2, 0.3]\n";
   // A zero time constant divided the speed error by zero before it was checked.
   EXPECT_EQ(error_of(kScripted + trace + "speed_time_constant_s = 0\n"),
-            "f.toml:7:25: drivers.scripted.speed_time_constant_s: must be (0, 60], got 0");
+            "f.toml:7:25: drivers.scripted.speed_time_constant_s: must be in (0, 60], got 0");
   EXPECT_EQ(error_of(kScripted + trace + "max_accel_mps2 = -1\n"),
-            "f.toml:7:18: drivers.scripted.max_accel_mps2: must be (0, 10], got -1");
+            "f.toml:7:18: drivers.scripted.max_accel_mps2: must be in (0, 10], got -1");
   EXPECT_EQ(error_of(kScripted + trace + "foot_transfer_s = nan\n"),
             "f.toml:7:19: drivers.scripted.foot_transfer_s: must be a finite number, got nan");
   EXPECT_EQ(error_of(kScripted + trace + "tracking_stiffness_Npm = 0\n"),
-            "f.toml:7:26: drivers.scripted.tracking_stiffness_Npm: must be (0, 100000], got 0");
+            "f.toml:7:26: drivers.scripted.tracking_stiffness_Npm: must be in (0, 100000], got 0");
   EXPECT_EQ(error_of(kScripted + trace + "tracking_damping_Nspm = -5\n"),
-            "f.toml:7:25: drivers.scripted.tracking_damping_Nspm: must be [0, 10000], got -5");
+            "f.toml:7:25: drivers.scripted.tracking_damping_Nspm: must be in [0, 10000], got -5");
   EXPECT_EQ(error_of(kScripted + "time_s = [0, 10]\nspeed_mps = [20]\n"),
             "f.toml:6:13: drivers.scripted.speed_mps: must have as many values as time_s");
   EXPECT_EQ(error_of(kScripted + "time_s = [0, 10]\nspeed_mps = [20, 25]\npedal = [0.1, 0.2]\n"),

@@ -85,7 +85,7 @@ TEST(GridScenario, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("mode = \"grid\"\n"), "t.toml:1:8: mode: must be one of gridworld, car_following, got 'grid'");
   EXPECT_EQ(error_of("mode = \"gridworld\"\n"),
             "t.toml:1:1: world: is required (a [world] table with map, map_text, [world.random] or [world.corridor])");
-  EXPECT_EQ(error_of(std::string(kMinimal) + "rc = 1.5\n"), "t.toml:4:6: world.rc: must be (0, 1], got 1.5");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "rc = 1.5\n"), "t.toml:4:6: world.rc: must be in (0, 1], got 1.5");
   EXPECT_EQ(error_of(std::string(kMinimal) + "[learner]\nalgorithms = [\"sat\"]\n"),
             "t.toml:5:14: learner.algorithms: unknown algorithm 'sat' (one of satisficing, softmax, boltzmann, "
             "epsilon_greedy, greedy, normalized_softmax, normalized_boltzmann)");
@@ -121,7 +121,7 @@ TEST(GridScenario, InlineMapErrorsHaveOneLocation) {
 TEST(GridScenario, OverridesAreValidatedLikeTheFile) {
   EXPECT_EQ(load_text(kMinimal, {{"learner.gamma", "0.995"}}).learner.gamma, 0.995);
   EXPECT_EQ(error_of(kMinimal, {{"learner.gama", "0.995"}}), "<command line>: learner.gama: unknown key (did you mean 'gamma'?)");
-  EXPECT_EQ(error_of(kMinimal, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be [0, 1], got 2");
+  EXPECT_EQ(error_of(kMinimal, {{"learner.gamma", "2"}}), "<command line>: learner.gamma: must be in [0, 1], got 2");
   EXPECT_EQ(load_text(kMinimal, {{"learner.alpha", "0.1"}}).learner.alpha.kind,
             learner::AlphaSchedule::Kind::Constant);
 }

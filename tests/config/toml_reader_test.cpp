@@ -34,7 +34,7 @@ TEST(TomlReader, WrongTypeAndRange) {
   const Document doc = parse_document("x = \"fast\"\ny = 1.5\nz = 2.5\n", "s.toml");
   Section root = root_section(doc);
   EXPECT_EQ(error_of([&] { root.number("x", 0); }), "s.toml:1:5: x: must be a number, got a string");
-  EXPECT_EQ(error_of([&] { root.number("y", 0, closed(0, 1)); }), "s.toml:2:5: y: must be [0, 1], got 1.5");
+  EXPECT_EQ(error_of([&] { root.number("y", 0, closed(0, 1)); }), "s.toml:2:5: y: must be in [0, 1], got 1.5");
   EXPECT_EQ(error_of([&] { root.integer("z", 0, 0, 9); }), "s.toml:3:5: z: must be an integer, got a float");
 }
 
@@ -66,7 +66,7 @@ TEST(TomlReader, OverridesReplaceAndAddValuesAndAreLocatedOnTheCommandLine) {
   EXPECT_EQ(l.number("gamma", 0), 0.99);
   EXPECT_EQ(l.text("name", ""), "soft");  // a bare word is a string
   Section w = *root.section("world");
-  EXPECT_EQ(error_of([&] { w.number("rc", 0, closed(0, 1)); }), "<command line>: world.rc: must be [0, 1], got 2");
+  EXPECT_EQ(error_of([&] { w.number("rc", 0, closed(0, 1)); }), "<command line>: world.rc: must be in [0, 1], got 2");
 }
 
 TEST(TomlReader, TablesAnOverrideCreatesAreLocatedOnTheCommandLine) {

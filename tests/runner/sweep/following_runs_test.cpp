@@ -116,7 +116,7 @@ TEST(FollowingSweepPlan, BadKeysAndValuesAreLocatedInTheSweepFile) {
   EXPECT_EQ(error_of(base + "\"pedal.haptic_force_N\" = [[0, 10, 25], [0, 5, 10]]\n"),
             "s.toml:3:27: pedal.haptic_force_N: unknown key (did you mean 'haptic_forces_N'?) (run r0000-cbd8bd4f)");
   EXPECT_EQ(error_of(base + "\"learner.gamma\" = [0.95, 2]\n"),
-            "s.toml:3:26: learner.gamma: must be [0, 1], got 2 (run r0001-bf10bd25)");
+            "s.toml:3:26: learner.gamma: must be in [0, 1], got 2 (run r0001-bf10bd25)");
   EXPECT_EQ(error_of(base + "\"pedal.haptic_forces_N\" = [[0, 10, 25], [0, 5]]\n"),
             "s.toml:3:41: pedal.haptic_forces_N: must have 3 numbers, got 2 (run r0001-6dd12ca0)");
 }

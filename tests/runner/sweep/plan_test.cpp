@@ -102,7 +102,7 @@ TEST(SweepPlan, EveryRunIsValidatedAgainstTheBaseBeforeRunning) {
     load_gridworld_sweep_scenarios(spec2, expand_sweep(spec2));
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).substr(0, 49), "s.toml:3:25: learner.gamma: must be [0, 1], got 2");
+    EXPECT_EQ(std::string(e.what()).substr(0, 52), "s.toml:3:25: learner.gamma: must be in [0, 1], got 2");
   }
   const SweepSpec spec3 = read_sweep_text(
       "base = \"../paper/section4_3.toml\"\nseeds = 2\n[set]\n\"experiment.learners\" = 0\n", "s.toml", kDir);
