@@ -172,6 +172,7 @@ GridCheckpointCounts count_learners(const GridCheckpoint& c) {
     for (const auto& slot : a.learners) {
       n.finished += slot.status == LearnerSlot::Status::Finished ? 1 : 0;
       n.in_progress += slot.status == LearnerSlot::Status::InProgress ? 1 : 0;
+      if (slot.status != LearnerSlot::Status::NotStarted) n.env_steps += slot.progress.trace.env_steps;
     }
   return n;
 }

@@ -59,9 +59,11 @@ GridCheckpointShape grid_checkpoint_shape(const config::GridScenario& s);
 GridCheckpoint decode_grid_checkpoint(const std::string& payload, const std::string& file,
                                       const GridCheckpointShape& shape);
 
-// Learners finished and learners in all, over the algorithms of a checkpoint (for messages).
+// Learners finished and saved mid-way over the algorithms of a checkpoint (for messages),
+// and the environment steps they had taken: what a resumed run does not take again.
 struct GridCheckpointCounts {
   std::size_t finished = 0, in_progress = 0;
+  std::uint64_t env_steps = 0;
 };
 GridCheckpointCounts count_learners(const GridCheckpoint& c);
 

@@ -99,9 +99,12 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
                                             grid_checkpoint_shape(scenario));
             });
         std::size_t counted = 0;  // this run's learners in learners_made or learners_resumed
+        std::uint64_t steps_before = 0;  // taken before this call: not in the summary's steps
         if (left) {
           eo.resume = &*left;
-          counted = count_learners(*left).finished;
+          const GridCheckpointCounts n = count_learners(*left);
+          counted = n.finished;
+          steps_before = n.env_steps;
           learners_resumed.fetch_add(counted);
         }
         eta.start(k, seconds(), threads);
@@ -119,7 +122,9 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
         files.add("sweep_algorithms.csv", sweep_algorithms_csv(results));
         files.add("done", p.run.marker);  // a folder with `done` holds the whole run
         replace_folder(run_dir, files);  // whole, never mixed; the checkpoint goes with the old folder
-        for (const auto& r : results) steps.fetch_add(r.env_steps);
+        std::uint64_t run_steps = 0;
+        for (const auto& r : results) run_steps += r.env_steps;
+        steps.fetch_add(run_steps - std::min(run_steps, steps_before));
       },
       progress, start);
   summary.ran = pending.size();

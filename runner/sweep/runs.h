@@ -44,7 +44,9 @@ struct SweepRunOptions {
 
 struct SweepSummary {
   std::size_t in_shard = 0, ran = 0, skipped = 0;
-  std::uint64_t env_steps = 0;  // of the runs run now
+  // Steps of the runs run now; a resumed gridworld run counts those since its checkpoint, a
+  // car-following one all of its own.
+  std::uint64_t env_steps = 0;
   const char* steps_noun = "env";  // what env_steps counts: "env" (gridworld) or "physics" (car-following) steps
   double wall_s = 0;
 };

@@ -112,6 +112,7 @@ TEST(GridCheckpoint, RoundTripsSlotsTracesTablesAndRngStates) {
   EXPECT_TRUE(d.algorithms[1].learners[2].progress.tables == q.learners[2].progress.tables);
   EXPECT_EQ(count_learners(d).finished, 2u);
   EXPECT_EQ(count_learners(d).in_progress, 1u);
+  EXPECT_EQ(count_learners(d).env_steps, 345u + 9000u + 50u);  // the traces' steps, the one not started aside
 
   // A checkpoint of another shape than the scenario is refused, not misread.
   GridCheckpointShape one_algorithm = shape, four_learners = shape;

@@ -146,7 +146,8 @@ TEST(SweepExecution, AResumedRunsCheckpointedLearnersAreReportedAsResumed) {
   o.threads = 1;
   std::vector<SweepProgress> seen;
   o.progress = [&](const SweepProgress& p) { seen.push_back(p); };
-  EXPECT_EQ(run_sweep(plan, scenarios, dir / "out", o).ran, 2u);
+  const SweepSummary resumed_sweep = run_sweep(plan, scenarios, dir / "out", o);
+  EXPECT_EQ(resumed_sweep.ran, 2u);
   ASSERT_FALSE(seen.empty());
   for (const auto& p : seen) {
     EXPECT_LE(p.learners_resumed, resumed);
@@ -155,6 +156,13 @@ TEST(SweepExecution, AResumedRunsCheckpointedLearnersAreReportedAsResumed) {
   // At the end: every learner counted once, the checkpoint's as resumed (not as made now).
   EXPECT_EQ(seen.back().learners_resumed, resumed);
   EXPECT_EQ(seen.back().learners_done, seen.back().learners_total);
+  // Its steps are those taken since the checkpoint: the same sweep run whole, less the
+  // checkpoint's (learners resume to the same bytes, so to the same step counts).
+  SweepRunOptions whole;
+  whole.threads = 2;
+  const SweepSummary fresh = run_sweep(plan, scenarios, dir / "whole", whole);
+  EXPECT_EQ(resumed_sweep.env_steps, fresh.env_steps - count_learners(*left).env_steps);
+  EXPECT_GT(count_learners(*left).env_steps, 0u);
 }
 
 TEST(SweepExecution, AnIncompleteOrForeignSweepDoesNotMerge) {
