@@ -38,15 +38,7 @@ runner::PaperScale scale_of(const BenchPaperOptions& o) {
   runner::PaperScale s;
   if (o.learners > 0) s.learners = o.learners;
   if (o.epochs > 0) s.epochs = o.epochs;
-  if (!o.sections.empty()) {
-    s.sections.clear();
-    for (const char* section : {"4.2", "4.3", "4.4", "maps"})  // canonical order: one scale, one folder
-      for (const auto& want : o.sections)
-        if (want == section) {
-          s.sections.push_back(section);
-          break;
-        }
-  }
+  if (!o.sections.empty()) s.sections = runner::canonical_sections(o.sections);
   return s;
 }
 
@@ -127,8 +119,10 @@ bool run(const BenchPaperOptions& o, const runner::PaperScale& scale, const Prep
 
 // The sweeps' own tables (results.csv, report.md with intervals and paired differences)
 // and the bench's report, from the runs' files in `dirs`.
-void report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out, bool print) {
-  const runner::PaperResults results = runner::read_paper_results(dirs);
+// `sections`: only those of the folders' (empty: all of them).
+void report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out, bool print,
+            const std::vector<std::string>& sections = {}) {
+  const runner::PaperResults results = runner::read_paper_results(dirs, sections);
   const runner::PaperScale& scale = results.scale;
   const std::pair<const char*, bool> parts[] = {{"sweep-4.2", scale.wants("4.2") || scale.wants("4.4")},
                                                 {"sweep-4.3", scale.wants("4.3")},
@@ -159,12 +153,12 @@ void report(const std::vector<std::filesystem::path>& dirs, const std::filesyste
 int bench_paper_command(const BenchPaperOptions& o) {
   try {
     if (!o.from.empty()) {
-      if (o.learners > 0 || o.epochs > 0 || !o.sections.empty() || !o.shard.empty() || !o.emit.empty())
+      if (o.learners > 0 || o.epochs > 0 || !o.shard.empty() || !o.emit.empty())
         flag_error("--from", "reports a finished folder at its own scale (its bench_paper.toml); give no --learners, "
-                             "--epochs, --sections, --shard or --emit");
+                             "--epochs, --shard or --emit (--sections picks some of its sections)");
       const std::vector<std::filesystem::path> dirs(o.from.begin(), o.from.end());
       if (!o.out_dir.empty()) runner::check_output_folder(o.out_dir, "--out");  // before the folders are read
-      report(dirs, o.out_dir.empty() ? dirs.front() : std::filesystem::path(o.out_dir), !o.quiet);
+      report(dirs, o.out_dir.empty() ? dirs.front() : std::filesystem::path(o.out_dir), !o.quiet, o.sections);
       return kExitOk;
     }
     const runner::PaperScale scale = scale_of(o);

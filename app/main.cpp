@@ -266,7 +266,8 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--threads", paper.threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 1024))
       ->check(kDecimal);
-  paper_cmd->add_option("--sections", paper.sections, "Which sections: 4.2 4.3 4.4 (the default) and maps (the corridor-world family)")
+  paper_cmd->add_option("--sections", paper.sections, "Which sections: 4.2 4.3 4.4 (the default) and maps (the corridor-world family); with --from, which of "
+                        "the folder's to report (the others' runs need not be finished)")
       ->check(CLI::IsMember({"4.2", "4.3", "4.4", "maps"}));
   paper_cmd->add_option("--shard", paper.shard, "I/N: run only shard I of N, then report with --from");
   paper_cmd->add_option("--emit", paper.emit, "Write a cluster script into --out instead: slurm or parallel")

@@ -126,18 +126,36 @@ PaperScale read_paper_scale(const std::filesystem::path& file) {
   s.sections.clear();
   for (const auto& v : *sections) {
     const auto t = v.value<std::string>();
-    if (!t || (*t != "4.2" && *t != "4.3" && *t != "4.4" && *t != "maps"))
+    if (!t || std::find_if(kPaperSections.begin(), kPaperSections.end(), [&](const char* k) { return *t == k; }) ==
+                  kPaperSections.end())
       throw InputError({name, 0, 0}, "sections", "expected 4.2, 4.3, 4.4 or maps");
     s.sections.push_back(*t);
   }
   return s;
 }
 
-PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs) {
+std::vector<std::string> canonical_sections(const std::vector<std::string>& wanted) {
+  std::vector<std::string> out;
+  for (const char* section : kPaperSections)
+    if (std::find(wanted.begin(), wanted.end(), section) != wanted.end()) out.emplace_back(section);
+  return out;
+}
+
+PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
+                                const std::vector<std::string>& sections) {
   if (dirs.empty()) throw InputError({kCommandLine, 0, 0}, "--from", "needs a bench paper output folder");
   PaperResults out;
   const auto scale_file = dirs.front() / "bench_paper.toml";
   out.scale = read_paper_scale(scale_file);
+  if (!sections.empty()) {
+    std::string own;
+    for (const auto& s : out.scale.sections) own += (own.empty() ? "" : " ") + s;
+    for (const auto& s : sections)
+      if (!out.scale.wants(s))
+        throw InputError({kCommandLine, 0, 0}, "--sections",
+                         s + " is not a section of the bench in " + dirs.front().string() + " (it has " + own + ")");
+    out.scale.sections = canonical_sections(sections);
+  }
   for (const auto& d : dirs)
     if (read_file(d / "bench_paper.toml") != read_file(scale_file))
       throw InputError({(d / "bench_paper.toml").string(), 0, 0}, "",

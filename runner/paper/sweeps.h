@@ -14,6 +14,7 @@
 // default sections), and the report is built from the runs' files only: the same bytes whether
 // the runs ran in one process, on any thread count, or as shards on a cluster.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -30,6 +31,9 @@ inline constexpr int kPaperDefaultLearners = 10;  // minutes on 2 cores on the p
 inline constexpr int kPaperDefaultEpochs = 20000;
 inline constexpr int kPaperWorldsPerDensity = 10;
 inline constexpr int kPaperLearnersPerMemberDivisor = 5;  // the family: learners / 5 a member, at least 2
+
+// The sections a bench can report, in the order a scale lists them (one scale, one folder).
+inline constexpr std::array<const char*, 4> kPaperSections = {"4.2", "4.3", "4.4", "maps"};
 
 struct PaperScale {
   // Per configuration: all in the one world of Sections 4.2/4.4, spread over the ten
@@ -72,9 +76,15 @@ struct PaperResults {
   std::uint64_t env_steps = 0;
 };
 
+// `wanted` in kPaperSections' order, each once.
+std::vector<std::string> canonical_sections(const std::vector<std::string>& wanted);
+
 // Reads the results of a bench output folder, or of several that hold shards of one
-// bench (each with the same bench_paper.toml and plans). Throws InputError when a run
-// is missing or the folders disagree.
-PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs);
+// bench (each with the same bench_paper.toml and plans): all of its sections, or only
+// `sections` of them (then the results' scale lists those, and the other sections' runs
+// need not be finished). Throws InputError when a run is missing, the folders disagree or
+// a section is not the folder's.
+PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
+                                const std::vector<std::string>& sections = {});
 
 }  // namespace satsim::runner

@@ -3,7 +3,9 @@
 # The report and its CSVs are the same bytes on 1 and 2 threads, when run as 3 shards in
 # one folder then `--from`, and as 3 shards in 3 folders then `--from A B C --out D`; a
 # folder with a shard missing does not report (exit 2, one line naming the missing runs);
-# --emit slurm writes a job array of one task per run that ends with `--from`.
+# `--from --sections` reports some of a folder's sections, the same bytes as a bench of
+# those alone, while the others' runs are unfinished; --emit slurm writes a job array of
+# one task per run that ends with `--from`.
 # Usage: bench_paper_cli_test.sh SATSIM WORK_DIR
 satsim=$1 work=$2
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -44,6 +46,26 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "a missing shard: exit $rc, expected 2"
 [ "$(wc -l <"$work/missing.err")" -eq 1 ] && grep -q 'runs are not finished' "$work/missing.err" \
   || fail "a missing shard: message was $(cat "$work/missing.err")"
+
+# Some of a folder's sections: the same bytes as a bench of those sections alone, and they
+# report while another section's runs are not finished.
+"$satsim" bench paper $tiny --sections 4.3 --threads 2 --out "$work/only43" >/dev/null || fail "--sections 4.3: exit $?"
+cp -r "$work/one" "$work/part43"
+rm "$(find "$work/part43/sweep-4.2/runs" -name done | head -n 1)"
+"$satsim" bench paper --from "$work/part43" --out "$work/part43-all" --quiet >/dev/null 2>&1
+[ $? -eq 2 ] || fail "--from with a Section 4.2 run unfinished did not refuse"
+"$satsim" bench paper --from "$work/part43" --sections 4.3 --out "$work/from43" --quiet >/dev/null \
+  || fail "--from --sections 4.3: exit $?"
+for f in report.md section4_3_density.csv sweep-4.3/results.csv sweep-4.3/report.md bench_paper.toml; do
+  [ -s "$work/only43/$f" ] || fail "--sections 4.3: missing $f"
+  cmp -s "$work/only43/$f" "$work/from43/$f" || fail "--from --sections 4.3: $f differs from a 4.3 bench's"
+done
+[ ! -e "$work/from43/section4_2_table.csv" ] && [ ! -e "$work/from43/sweep-4.2" ] || fail "--sections 4.3 wrote Section 4.2"
+"$satsim" bench paper --from "$work/only43" --sections 4.2 --out "$work/not42" --quiet >/dev/null 2>"$work/not42.err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <"$work/not42.err")" -eq 1 ] && grep -q -- '--sections: 4.2 is not a section of the bench in' "$work/not42.err" \
+  || fail "--from --sections 4.2 of a 4.3 folder: exit $rc, $(cat "$work/not42.err")"
+[ ! -e "$work/not42" ] || fail "a refused --from wrote its --out"
 
 "$satsim" bench paper --learners 1000 --emit slurm --out "$work/cluster" >/dev/null || fail "--emit slurm: exit $?"
 script="$work/cluster/bench_paper.slurm"
