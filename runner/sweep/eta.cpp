@@ -7,9 +7,9 @@ namespace satsim::runner {
 SweepEta::SweepEta(std::vector<Run> runs, int threads)
     : runs_(std::move(runs)), states_(runs_.size()), threads_(std::max(1, threads)) {}
 
-void SweepEta::start(std::size_t k, double now_s, int threads) {
+void SweepEta::start(std::size_t k, double now_s, int threads, std::size_t done) {
   std::lock_guard lock(mutex_);
-  states_[k] = {0, now_s, std::max(1, threads)};
+  states_[k] = {done, now_s, std::max(1, threads)};
 }
 
 void SweepEta::report(std::size_t k, std::size_t done, double now_s) {

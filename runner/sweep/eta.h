@@ -31,9 +31,10 @@ class SweepEta {
   // `runs`: the sweep's pending runs; `threads`: every worker's threads together.
   SweepEta(std::vector<Run> runs, int threads);
 
-  // Run k started at `now_s` (seconds on one clock) on `threads` threads of its own; it has
-  // `done` learners finished at a report.
-  void start(std::size_t k, double now_s, int threads);
+  // Run k started at `now_s` (seconds on one clock) on `threads` threads of its own, with
+  // `done` learners already finished (a resumed run's checkpoint: not charged to this call's
+  // time); it has `done` learners finished at a report.
+  void start(std::size_t k, double now_s, int threads, std::size_t done = 0);
   void report(std::size_t k, std::size_t done, double now_s);
 
   // Seconds left; nullopt until some learner has been measured.

@@ -107,7 +107,7 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
           steps_before = n.env_steps;
           learners_resumed.fetch_add(counted);
         }
-        eta.start(k, seconds(), threads);
+        eta.start(k, seconds(), threads, counted);
         eo.progress = [&](std::size_t done, std::size_t) {
           if (done > counted) {  // a resumed run's first reports are its checkpoint's learners
             learners_made.fetch_add(done - counted);

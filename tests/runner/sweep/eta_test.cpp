@@ -52,5 +52,17 @@ TEST(SweepEta, ChargesARunsThreadsAndIgnoresRepeatedReports) {
   EXPECT_DOUBLE_EQ(*eta.eta_s(), 2 * 3.0 / 2);  // 2 left x 3 thread-s over 2 threads
 }
 
+TEST(SweepEta, AResumedRunsCheckpointedLearnersAreNotChargedToThisCall) {
+  // 948 of 1000 learners finished before the stop; 10 more in the first 10 s after it: 1 s
+  // each, so the 42 left take 42 s. Charging the 10 s to all 958 would say 0.44 s.
+  SweepEta eta({{{Algorithm::Softmax}, 1000}}, 1);
+  eta.start(0, 0.0, 1, 948);
+  EXPECT_FALSE(eta.eta_s().has_value());
+  eta.report(0, 948, 2.0);  // the run's first report: its checkpoint's learners, nothing new
+  EXPECT_FALSE(eta.eta_s().has_value());
+  eta.report(0, 958, 10.0);
+  EXPECT_DOUBLE_EQ(*eta.eta_s(), 42 * 1.0);
+}
+
 }  // namespace
 }  // namespace satsim::runner
