@@ -72,6 +72,12 @@ def trial(env, seed, choose):
             return steps
 
 
+def trial_seed(learner, t, trials):
+    """Each trial its own slips: learners that share a route must not share their draws, or
+    the trials are not independent and the interval below is too narrow."""
+    return 1000 * (trials * learner + t) + 17
+
+
 def interval(x):
     return 1.96 * np.std(x, ddof=1) / np.sqrt(len(x))
 
@@ -88,11 +94,12 @@ def main(scenario, tables_dir, trials):
         return dist[succ[(cell, a)][0]] >= dist[cell]
 
     for algorithm in ("satisficing", "softmax"):
-        files = sorted(glob.glob(f"{tables_dir}/{algorithm}_w0_l*.tables"))
+        files = sorted(glob.glob(f"{tables_dir}/{algorithm}_w0_l*.tables"),
+                       key=lambda p: int(p.rsplit("_l", 1)[1].split(".")[0]))  # learner order
         if not files:
             continue
         paths, off, from_one, from_many, where = [], [], 0, 0, collections.Counter()
-        for path in files:
+        for li, path in enumerate(files):
             learner = satsim.load_learner(path, seed=7)
             for t in range(trials):
                 count = [0]
@@ -110,7 +117,7 @@ def main(scenario, tables_dir, trials):
                                 from_many += 1
                     return a
 
-                paths.append(trial(env, 1000 * t + 17, choose))
+                paths.append(trial(env, trial_seed(li, t, trials), choose))
                 off.append(count[0])
         p, o = np.array(paths), np.array(off)
         print(f"{algorithm} ({len(files)} learners, its own test rule): path {p.mean():.1f} ± {interval(p):.1f} "
@@ -125,7 +132,7 @@ def main(scenario, tables_dir, trials):
         for name, rule in (("the largest mu_A - mu_R within the set", "margin"),
                            ("uniform over the set's on-route members (else the whole set)", "on_route")):
             paths = []
-            for path in files:
+            for li, path in enumerate(files):
                 learner = satsim.load_learner(path, seed=7)
                 rng = np.random.default_rng(5)
 
@@ -136,7 +143,7 @@ def main(scenario, tables_dir, trials):
                     members = [a for a in members if not off_route(cell, a)] or members
                     return int(members[rng.integers(len(members))])
 
-                paths += [trial(env, 1000 * t + 17, choose) for t in range(trials)]
+                paths += [trial(env, trial_seed(li, t, trials), choose) for t in range(trials)]
             p = np.array(paths)
             print(f"  the same tables, test rule {name}: path {p.mean():.1f} ± {interval(p):.1f} "
                   f"(median {np.median(p):.0f})")
