@@ -37,6 +37,11 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME satisficing_detours_tiny
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/satisficing_detours_test.py
                      $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/satisficing_detours_tiny)
+    # tools/collision_sources.py on the three-cell world "S.G" at rc 0.7: chosen and slipped
+    # collisions of hand-made tables and of the reference policies, all known by hand.
+    add_test(NAME collision_sources_tiny
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/collision_sources_test.py
+                     $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/collision_sources_tiny)
   endif()
 endif()
 
