@@ -42,6 +42,10 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME collision_sources_tiny
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/collision_sources_test.py
                      $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/collision_sources_tiny)
+    # tools/reference_policies.py on the same world: both policies' paths and collisions solved by hand.
+    add_test(NAME reference_policies_tiny
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/reference_policies_test.py
+                     $<TARGET_FILE:satsim> ${CMAKE_CURRENT_BINARY_DIR}/reference_policies_tiny)
   endif()
 endif()
 
