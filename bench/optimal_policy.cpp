@@ -1,8 +1,9 @@
 // optimal_policy MAP [RC...]: the reward-optimal policy of a gridworld by value iteration
-// (the paper's +1 goal, -1 collision), and its expected number of steps from the start to
-// the goal (capped at 3000), for gamma 0.9, 0.95 and 0.995. A reference for Section 4:
-// when the optimum itself never reaches the goal (a "safe zone"), a learner that stays put
-// is right; when the optimum does, a learner that stays put has failed to learn.
+// (the paper's +1 goal, -1 collision) for gamma 0.9, 0.95 and 0.995, and the fewest-collision
+// policy, with each one's exact expected steps and collisions from the start to the goal
+// (sim/gridworld/optimal_policy.h). A reference for Section 4: when the optimum itself never
+// heads for the goal (a "safe zone"), a learner that stays put is right; when it does, a
+// learner that stays put has failed to learn.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -22,10 +23,16 @@ int main(int argc, char** argv) {
     std::vector<double> rcs;
     for (int i = 2; i < argc; ++i) rcs.push_back(std::atof(argv[i]));
     if (rcs.empty()) rcs = {0.6, 0.7, 0.9, 0.99};
-    std::printf("rc,gamma,expected_steps_to_goal\n");
-    for (double rc : rcs)
-      for (double g : {0.9, 0.95, 0.995})
-        std::printf("%.2f,%.3f,%.1f\n", rc, g, optimal_policy_steps_to_goal(map, rc, g, 3000));
+    std::printf("rc,policy,gamma,expected_steps_to_goal,expected_collisions\n");
+    for (double rc : rcs) {
+      const GridWorld world(map, rc);
+      for (double g : {0.9, 0.95, 0.995}) {
+        const PolicyOutcome o = optimal_policy_outcome(world, g);
+        std::printf("%.2f,optimal,%.3f,%.1f,%.4f\n", rc, g, o.steps, o.collisions);
+      }
+      const PolicyOutcome f = fewest_collision_outcome(world);
+      std::printf("%.2f,fewest_collisions,,%.1f,%.4f\n", rc, f.steps, f.collisions);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -224,22 +224,47 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
          << "| metric | algorithm | rc 0.6 paper | rc 0.6 ours | rc 0.9 paper | rc 0.9 ours | rc 0.99 paper | rc 0.99 "
             "ours |\n|---|---|---|---|---|---|---|---|\n";
       std::string table = "metric,algorithm,rc,paper,ours,ours_convergence_epoch\n";
-      for (int metric = 0; metric < 2; ++metric)
+      // The controls beside the learners: no learner, the world's two reference policies solved exactly.
+      const bool controls = std::all_of(kRc42.begin(), kRc42.end(),
+                                        [&](double rc) { return results.corridor_reference.count(rc) > 0; });
+      for (int metric = 0; metric < 2; ++metric) {
+        const std::string metric_name = metric == 0 ? "path length" : "collisions";
+        const std::string metric_key = metric == 0 ? "path_length" : "collisions";
         for (const auto& row : kPaper42) {
-          md << "| " << (metric == 0 ? "path length" : "collisions") << " | " << row.algorithm;
+          md << "| " << metric_name << " | " << row.algorithm;
           for (std::size_t i = 0; i < kRc42.size(); ++i) {
             const auto* res = find(by_rc[kRc42[i]], *learner::parse_algorithm(row.algorithm));
             const double ours = metric == 0 ? res->steady_path_length : res->steady_collisions;
             const double paper = metric == 0 ? row.path[i] : row.collisions[i];
             const double ci = metric == 0 ? res->steady_path_length_ci95 : res->steady_collisions_ci95;
             md << " | " << report_number(paper, kDigits) << " | " << with_interval(ours, ci);
-            table += std::string(metric == 0 ? "path_length" : "collisions") + "," + row.algorithm + "," +
-                     rc_tag(kRc42[i]) + "," + report_number(paper, 6) + "," + shortest_number(ours) + "," +
-                     std::to_string(res->worlds.front().convergence_epoch) + "\n";
+            table += metric_key + "," + row.algorithm + "," + rc_tag(kRc42[i]) + "," + report_number(paper, 6) + "," +
+                     shortest_number(ours) + "," + std::to_string(res->worlds.front().convergence_epoch) + "\n";
           }
           md << " |\n";
         }
+        for (int c = 0; controls && c < 2; ++c) {
+          md << "| " << metric_name << " | control: " << (c == 0 ? "optimal policy" : "fewest-collision policy")
+             << ", solved";
+          for (double rc : kRc42) {
+            const PaperResults::Reference& ref = results.corridor_reference.at(rc);
+            const grid::PolicyOutcome& o = c == 0 ? ref.optimal : ref.fewest_collisions;
+            const double v = metric == 0 ? o.steps : o.collisions;
+            md << " | – | " << (std::isfinite(v) ? report_number(v, kDigits) : "never");
+            table += metric_key + "," + (c == 0 ? "optimal_policy" : "fewest_collision_policy") + "," + rc_tag(rc) +
+                     ",," + shortest_number(v) + ",\n";
+          }
+          md << " |\n";
+        }
+      }
       files.add("section4_2_table.csv", table);
+      if (controls)
+        md << "\nThe two controls are solved exactly from the world's slip model, with no learner "
+              "(sim/gridworld/optimal_policy.h): the optimal policy (value iteration with the learners' γ and "
+              "rewards) is what a converged Q-learner's greedy test trials do, and the fewest-collision policy "
+              "expects the fewest collisions of any policy that reaches the goal. A learner far above the optimum's "
+              "path where the optimum heads for the goal has not converged; none that reaches the goal can collide "
+              "less than the fewest-collision policy.\n";
       md << "\nConvergence epoch (Section 4.3's rule, applied to this world):\n\n| algorithm | rc 0.6 | rc 0.9 | "
             "rc 0.99 |\n|---|---|---|---|\n";
       for (const auto& row : kPaper42) {

@@ -15,6 +15,15 @@ namespace {
 
 constexpr const char* kCommandLine = "<command line>";
 
+// The reference policies of the world a run's effective scenario describes.
+PaperResults::Reference reference_policies(const std::filesystem::path& scenario_file) {
+  const std::string text = read_file(scenario_file);
+  const config::GridScenario s =
+      config::read_grid_scenario(config::parse_document(text, scenario_file.string(), {}), scenario_file.parent_path());
+  const grid::GridWorld world = build_worlds(s).front();
+  return {grid::optimal_policy_outcome(world, s.learner.gamma), grid::fewest_collision_outcome(world)};
+}
+
 // Sets [set] `key` to `text` (from the command line), or adds it.
 void set_value(SweepSpec& spec, const std::string& key, const std::string& text) {
   for (auto& s : spec.settings)
@@ -169,26 +178,30 @@ PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
     for (const auto& run : plan.runs) {
       auto results = read_run_results(run_dirs[run.index]);
       for (const auto& r : results) out.env_steps += r.env_steps;
-      add(plan, run, file, std::move(results));
+      add(plan, run, file, std::move(results), run_dirs[run.index]);
     }
   };
   auto append = [](std::vector<AlgorithmResult>& to, std::vector<AlgorithmResult>&& from) {
     for (auto& r : from) to.push_back(std::move(r));
   };
   if (out.scale.wants("4.2") || out.scale.wants("4.4"))
-    part("sweep-4.2", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results) {
+    part("sweep-4.2", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,
+                          const std::filesystem::path& run_dir) {
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       append(out.corridor[rc], std::move(results));
+      if (!out.corridor_reference.count(rc)) out.corridor_reference[rc] = reference_policies(run_dir / "scenario.toml");
     });
   if (out.scale.wants("4.3"))
-    part("sweep-4.3", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results) {
+    part("sweep-4.3", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,
+                          const std::filesystem::path&) {
       const std::string k = "world.random.obstacles";
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       const auto n = value_of<int>(run.values[axis_of(plan, k, file)], k, file);
       append(out.random_worlds[{rc, n}], std::move(results));
     });
   if (out.scale.wants("maps"))
-    part("sweep-maps", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results) {
+    part("sweep-maps", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,
+                           const std::filesystem::path&) {
       const std::string& member = run.values[axis_of(plan, "world", file)];
       auto it = std::find(out.map_members.begin(), out.map_members.end(), member);
       if (it == out.map_members.end()) it = out.map_members.insert(it, member);  // plan order: first seen first

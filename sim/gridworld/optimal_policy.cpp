@@ -1,32 +1,39 @@
 #include "sim/gridworld/optimal_policy.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 
 #include "core/rng.h"
-#include "sim/gridworld/grid_world.h"
 
 namespace satsim::grid {
 namespace {
 
 using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-// The slip model as matrices: for each intended action a, the expected reward R(:, a) of a
-// step and the transition matrix P_a over the non-terminal successors (entering the goal
-// ends the epoch, so it carries no future). Rows of cells that are never entered are empty.
+// The slip model as matrices: for each intended action a, the expected reward R(:, a) and
+// collisions B(:, a) of a step and the transition matrix P_a over the non-terminal
+// successors (entering the goal ends the trial, so it carries no future). Rows of cells
+// that are never entered (obstacles, the goal) are empty.
 struct SlipModel {
-  Eigen::MatrixXd reward;                        // cells x actions
-  std::array<SparseRows, kNumActions> next;      // cells x cells each
-  Eigen::VectorXd open;                          // 1 on open cells, 0 elsewhere
+  Eigen::MatrixXd reward;                    // cells x actions
+  Eigen::MatrixXd bumps;                     // cells x actions
+  std::array<SparseRows, kNumActions> next;  // cells x cells each
+  Eigen::VectorXd open;                      // 1 on open cells, 0 elsewhere
 };
 
-SlipModel slip_model(const GridWorld& det, double rc) {
+SlipModel slip_model(const GridWorld& world) {
+  const GridWorld det(world.map(), 1.0, world.rewards());  // step(s, d) is the move in direction d
   const auto n = static_cast<Eigen::Index>(det.num_states());
-  Rng unused(0);  // rc = 1: step(s, d) is the deterministic move in direction d
-  SlipModel m{Eigen::MatrixXd::Zero(n, kNumActions), {}, Eigen::VectorXd::Zero(n)};
+  const double rc = world.rc();
+  Rng unused(0);
+  SlipModel m{Eigen::MatrixXd::Zero(n, kNumActions), Eigen::MatrixXd::Zero(n, kNumActions), {},
+              Eigen::VectorXd::Zero(n)};
   for (std::uint32_t s : det.open_cells()) m.open[s] = 1.0;
   for (std::uint32_t a = 0; a < kNumActions; ++a) {
     std::vector<Eigen::Triplet<double>> entries;
@@ -35,6 +42,7 @@ SlipModel slip_model(const GridWorld& det, double rc) {
         const double p = d == a ? rc : (1.0 - rc) / 3.0;
         const GridStep r = det.step(s, d, unused);
         m.reward(s, a) += p * r.reward;
+        m.bumps(s, a) += p * (r.collided ? 1.0 : 0.0);
         if (!r.terminal) entries.emplace_back(s, r.next, p);  // a wall's stay-put repeats: summed
       }
     }
@@ -44,38 +52,61 @@ SlipModel slip_model(const GridWorld& det, double rc) {
   return m;
 }
 
-}  // namespace
-
-double optimal_policy_steps_to_goal(const GridMap& map, double rc, double gamma, int cap) {
-  const GridWorld det(map, 1.0);
-  const SlipModel m = slip_model(det, rc);
-  const Eigen::Index n = m.reward.rows();
-  // Value iteration, Q = R + gamma P_a V and V = max_a Q, to a change below 1e-12.
+// Value iteration, Q = G + discount P_a V and V = max_a Q, to a change below 1e-12; the
+// greedy policy (the first of equal actions) on each open cell.
+std::vector<Eigen::Index> greedy_policy(const SlipModel& m, const Eigen::MatrixXd& gain, double discount) {
+  const Eigen::Index n = gain.rows();
   Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd q(n, kNumActions);
-  for (int sweep = 0; sweep < 100000; ++sweep) {
-    for (std::uint32_t a = 0; a < kNumActions; ++a) q.col(a) = m.reward.col(a) + gamma * (m.next[a] * v);
+  for (int sweep = 0; sweep < 1000000; ++sweep) {
+    for (std::uint32_t a = 0; a < kNumActions; ++a) q.col(a) = gain.col(a) + discount * (m.next[a] * v);
     const Eigen::VectorXd best = q.rowwise().maxCoeff();
     const double change = (best - v).cwiseAbs().maxCoeff();
     v = best;
     if (change < 1e-12) break;
   }
-  // The greedy policy (the first of equal actions) and its transition matrix P_pi.
-  SparseRows policy_next(n, n);
-  {
-    std::vector<Eigen::Triplet<double>> entries;
-    for (std::uint32_t s : det.open_cells()) {
-      Eigen::Index a = 0;
-      q.row(s).maxCoeff(&a);
-      for (SparseRows::InnerIterator it(m.next[static_cast<std::size_t>(a)], s); it; ++it)
-        entries.emplace_back(s, it.col(), it.value());
-    }
-    policy_next.setFromTriplets(entries.begin(), entries.end());
+  std::vector<Eigen::Index> policy(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index s = 0; s < n; ++s) q.row(s).maxCoeff(&policy[static_cast<std::size_t>(s)]);
+  return policy;
+}
+
+// Steps and collisions of `policy` from the start: T = 1 + P_pi T and C = b_pi + P_pi C on
+// the open cells, solved exactly.
+PolicyOutcome evaluate(const SlipModel& m, const GridWorld& world, const std::vector<Eigen::Index>& policy) {
+  const Eigen::Index n = m.open.size();
+  Eigen::VectorXd bumps = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index s = 0; s < n; ++s) entries.emplace_back(s, s, 1.0);
+  for (std::uint32_t s : world.open_cells()) {
+    const auto a = static_cast<std::size_t>(policy[s]);
+    bumps[s] = m.bumps(s, static_cast<Eigen::Index>(a));
+    for (SparseRows::InnerIterator it(m.next[a], s); it; ++it) entries.emplace_back(s, it.col(), -it.value());
   }
-  // E[min(steps, cap)]: cap sweeps of T = 1 + P_pi T on the open cells.
-  Eigen::VectorXd steps = Eigen::VectorXd::Zero(n);
-  for (int sweep = 0; sweep < cap; ++sweep) steps = m.open + policy_next * steps;
-  return steps[map.start];
+  Eigen::SparseMatrix<double> system(n, n);  // I - P_pi
+  system.setFromTriplets(entries.begin(), entries.end());
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(system);
+  if (lu.info() != Eigen::Success) return {kNever, kNever};  // some cells never leave: no goal
+  const Eigen::VectorXd steps = lu.solve(m.open);
+  const Eigen::VectorXd collisions = lu.solve(bumps);
+  const double t = steps[world.start_state()], c = collisions[world.start_state()];
+  if (!std::isfinite(t) || !std::isfinite(c) || t < 0) return {kNever, kNever};
+  return {t, c};
+}
+
+}  // namespace
+
+PolicyOutcome optimal_policy_outcome(const GridWorld& world, double gamma) {
+  const SlipModel m = slip_model(world);
+  return evaluate(m, world, greedy_policy(m, m.reward, gamma));
+}
+
+PolicyOutcome fewest_collision_outcome(const GridWorld& world) {
+  const SlipModel m = slip_model(world);
+  constexpr double kStepCost = 1e-4;  // in collisions: makes every policy that never arrives infinitely dear
+  const Eigen::MatrixXd cost = m.bumps + kStepCost * m.open.replicate(1, kNumActions);
+  return evaluate(m, world, greedy_policy(m, -cost, 1.0));
 }
 
 }  // namespace satsim::grid

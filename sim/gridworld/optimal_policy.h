@@ -1,17 +1,29 @@
 #pragma once
-// A reference for Section 4: the reward-optimal policy of a gridworld by value iteration
-// on the exact slip probabilities, and how long it takes to reach the goal. When the
-// optimum itself never reaches the goal (the paper's "safe zone"), a learner that stays put
-// is right by its objective; when the optimum does, a learner that stays put has failed.
+// Two reference policies of a gridworld, solved exactly from its slip model (no learner):
+// controls for Section 4. When the reward-optimal policy itself never heads for the goal
+// (the paper's "safe zone"), a learner that stays put is right by its objective; when it
+// does, a learner that stays put has failed. No policy that reaches the goal can expect
+// fewer collisions than the fewest-collision policy.
 
-#include "sim/gridworld/grid_map.h"
+#include "sim/gridworld/grid_world.h"
 
 namespace satsim::grid {
 
-// Expected number of steps from the start to the goal of the policy greedy in the optimal
-// Q for slip level `rc` and discount `gamma`, with the paper's rewards (+1 goal, -1
-// collision). It is E[min(steps, cap)] after `cap` sweeps: a lower bound, exact when the
-// goal is always reached sooner. Not a hot path: it allocates.
-double optimal_policy_steps_to_goal(const GridMap& map, double rc, double gamma, int cap);
+// Expected over a trial from the start to the goal; both +infinity when the policy does
+// not reach the goal from the start.
+struct PolicyOutcome {
+  double steps = 0;
+  double collisions = 0;
+};
+
+// The policy greedy in the optimal Q of `world` (its slips and rewards) for discount
+// `gamma` in (0, 1), the first of equal actions: what a converged Q-learner's test trials
+// do. Not a hot path: it allocates.
+PolicyOutcome optimal_policy_outcome(const GridWorld& world, double gamma);
+
+// Of the policies that reach the goal, the one that expects the fewest collisions: each
+// bump costs 1 and each step 1e-4, undiscounted, so it would pass over one collision fewer
+// a trial only for 10^4 more steps a trial.
+PolicyOutcome fewest_collision_outcome(const GridWorld& world);
 
 }  // namespace satsim::grid

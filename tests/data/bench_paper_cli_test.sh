@@ -23,6 +23,12 @@ same() {  # same FOLDER: its files equal those of $work/one
 "$satsim" bench paper $tiny --threads 1 --out "$work/one" >/dev/null || fail "1 thread: exit $?"
 grep -q '^| path length | satisficing |' "$work/one/report.md" || fail "no Section 4.2 table"
 grep -q '^Mean convergence ratio softmax / satisficing' "$work/one/report.md" || fail "no Section 4.3 ratio"
+# The controls, solved from a run's scenario.toml: the default world's optimal policy waits at
+# rc 0.6 and crosses at 0.9 and 0.99 (the figures of tools/reference_policies.py, numpy).
+grep -q '^| path length | control: optimal policy, solved | – | 161742 | – | 34.7 | – | 30.4 |$' "$work/one/report.md" \
+  || fail "no optimal-policy control row"
+grep -q '^| collisions | control: fewest-collision policy, solved | – | 2.72 | – | 0.316 | – | 0.0271 |$' "$work/one/report.md" \
+  || fail "no fewest-collision control row"
 grep -q '^## Section 4.4' "$work/one/report.md" || fail "no Section 4.4 table"
 # Section 4.4's collisions carry their interval: "| 0.60 | a ± b | c ± d | ..."
 sed -n '/^## Section 4.4/,/^## Section 4.3/p' "$work/one/report.md" | grep -Eq '^\| 0\.60 \| [0-9.]+ ± [0-9.]+ \| [0-9.]+ ± [0-9.]+ \|' \

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +115,48 @@ TEST(PaperReport, Section44TableByHandAndOnlyTheSectionsAsked) {
             "rc,algorithm,epoch,path_length_mean,collisions_mean,collisions_ci95\n"
             "0.60,satisficing,100,12.5,0.25,0.125\n");
   EXPECT_EQ(read_file(out / "report.md"), md);
+}
+
+// Section 4.2 with its controls: the reference policies' rows under each metric's learners,
+// rounded as the learners' (3 significant digits, integer digits kept), a policy that never
+// reaches the goal as "never", and their CSV rows without a paper value or convergence epoch.
+TEST(PaperReport, Section42ControlsSitUnderTheLearners) {
+  const NoGnuplot no_gnuplot;
+  PaperResults r;
+  r.scale.learners = 2;
+  r.scale.epochs = 100;
+  r.scale.sections = {"4.2"};
+  for (double rc : {0.6, 0.9, 0.99})
+    r.corridor[rc] = {corridor_result(Algorithm::Satisficing, 0.5, 0.1, 10), corridor_result(Algorithm::Softmax, 0.25, 0.1, 20),
+                      corridor_result(Algorithm::Greedy, 0.125, 0.1, 30)};
+  const double never = std::numeric_limits<double>::infinity();
+  r.corridor_reference[0.6] = {{161742.17, 279.33}, {75.748, 2.7175}};
+  r.corridor_reference[0.9] = {{34.719, 0.31790}, {35.102, 0.31611}};
+  r.corridor_reference[0.99] = {{never, never}, {30.419, 0.027095}};
+  const fs::path out = kRoot.fresh("s42");
+  const std::string md = write_paper_report(r, out);
+  const std::string path_rows = "| path length | greedy | 1000 | 0 ± 0 | 40 | 0 ± 0 | 35 | 0 ± 0 |\n"
+                                "| path length | control: optimal policy, solved | – | 161742 | – | 34.7 | – | never |\n"
+                                "| path length | control: fewest-collision policy, solved | – | 75.7 | – | 35.1 | – | 30.4 |\n"
+                                "| collisions | satisficing |";
+  EXPECT_NE(md.find(path_rows), std::string::npos) << md;
+  EXPECT_NE(md.find("| collisions | greedy | 45 | 0.125 ± 0.1 | 0.2 | 0.125 ± 0.1 | 0.03 | 0.125 ± 0.1 |\n"
+                    "| collisions | control: optimal policy, solved | – | 279 | – | 0.318 | – | never |\n"
+                    "| collisions | control: fewest-collision policy, solved | – | 2.72 | – | 0.316 | – | 0.0271 |\n\n"
+                    "The two controls are solved exactly"),
+            std::string::npos)
+      << md;
+  const std::string csv = read_file(out / "section4_2_table.csv");
+  EXPECT_NE(csv.find("path_length,optimal_policy,0.60,,161742.17,\npath_length,optimal_policy,0.90,,34.719,\n"
+                     "path_length,optimal_policy,0.99,,inf,\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("collisions,fewest_collision_policy,0.99,,0.027095,\n"), std::string::npos) << csv;
+  // Results without the references (an older reader's) have no control rows.
+  r.corridor_reference.erase(0.9);
+  const std::string bare = write_paper_report(r, kRoot.fresh("s42_bare"));
+  EXPECT_EQ(bare.find("control:"), std::string::npos);
+  EXPECT_EQ(bare.find("The two controls"), std::string::npos);
 }
 
 TEST(PaperReport, AMissingConfigurationIsNamed) {

@@ -11,28 +11,39 @@ namespace {
 
 const std::string kMaps = std::string(SATSIM_SOURCE_DIR) + "/scenarios/maps/";
 
-TEST(OptimalPolicy, StepsToGoalInAOneRowCorridorByHand) {
-  // S M G in one row: East is best everywhere. A step goes East with probability rc and
-  // each other direction with (1 - rc) / 3: North and South hit a wall and stay, West stays
-  // at S but slips M back to S. So E_S = 1 + rc E_M + (1 - rc) E_S and
-  // E_M = 1 + (1 - rc) / 3 E_S + 2 (1 - rc) / 3 E_M: at rc = 1, E_S = 2; at rc = 0.6,
-  // E_S = 5/3 + E_M and E_M = 55/27, so E_S = 100/27 = 3.7037 (the cap of 3000 sweeps
-  // leaves a vanishing tail).
+TEST(OptimalPolicy, AOneRowCorridorByHand) {
+  // S M G in one row: East is best everywhere, for reward and for collisions alike. A step
+  // goes East with probability rc and each other direction with (1 - rc) / 3: North and
+  // South hit the border and stay, West stays at S but slips M back to S. So
+  // T_S = 1 + rc T_M + (1 - rc) T_S, T_M = 1 + (1 - rc) / 3 T_S + 2 (1 - rc) / 3 T_M, and the
+  // collisions C_S = (1 - rc) + rc C_M + (1 - rc) C_S, C_M = 2 (1 - rc) / 3 + (1 - rc) / 3 C_S
+  // + 2 (1 - rc) / 3 C_M. At rc = 1: 2 steps, no collision; at rc = 0.6: T_S = 100/27 and
+  // C_S = 34/27; at rc = 0.7: 150/49 and 38/49.
   const GridMap row = parse_map("S.G\n", "row");
-  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 1.0, 0.9, 3000), 2.0, 1e-12);
-  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 0.6, 0.9, 3000), 100.0 / 27.0, 1e-9);
-  // With a cap of one sweep the answer is E[min(steps, 1)] = 1: a lower bound.
-  EXPECT_NEAR(optimal_policy_steps_to_goal(row, 0.6, 0.9, 1), 1.0, 1e-12);
+  for (const PolicyOutcome& o : {optimal_policy_outcome(GridWorld(row, 1.0), 0.9), fewest_collision_outcome(GridWorld(row, 1.0))}) {
+    EXPECT_NEAR(o.steps, 2.0, 1e-12);
+    EXPECT_NEAR(o.collisions, 0.0, 1e-12);
+  }
+  for (const PolicyOutcome& o : {optimal_policy_outcome(GridWorld(row, 0.6), 0.9), fewest_collision_outcome(GridWorld(row, 0.6))}) {
+    EXPECT_NEAR(o.steps, 100.0 / 27.0, 1e-9);
+    EXPECT_NEAR(o.collisions, 34.0 / 27.0, 1e-9);
+  }
+  const PolicyOutcome o = optimal_policy_outcome(GridWorld(row, 0.7), 0.9);
+  EXPECT_NEAR(o.steps, 150.0 / 49.0, 1e-9);
+  EXPECT_NEAR(o.collisions, 38.0 / 49.0, 1e-9);
 }
 
 TEST(OptimalPolicy, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
   // Section 4.1: with much slip, the collisions in a narrow corridor outweigh the goal,
-  // and the best a reward maximiser can do is to stay away from the walls.
+  // and the best a reward maximiser can do is to stay away from the walls until slips carry
+  // it through; a policy that minds only collisions still crosses.
   const GridMap corridors = load_map(kMaps + "corridors16.txt");
-  EXPECT_GT(optimal_policy_steps_to_goal(corridors, 0.6, 0.9, 3000), 2000.0);
-  EXPECT_GT(optimal_policy_steps_to_goal(corridors, 0.6, 0.995, 3000), 2000.0);
+  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.9).steps, 2000.0);
+  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.995).steps, 2000.0);
+  const PolicyOutcome crossing_anyway = fewest_collision_outcome(GridWorld(corridors, 0.6));
+  EXPECT_LT(crossing_anyway.steps, 100.0);
   // With little slip it crosses: 30 moves, plus a few lost to slips.
-  const double crossing = optimal_policy_steps_to_goal(corridors, 0.99, 0.95, 3000);
+  const double crossing = optimal_policy_outcome(GridWorld(corridors, 0.99), 0.95).steps;
   EXPECT_GT(crossing, 30.0);
   EXPECT_LT(crossing, 31.0);
   // Without the wall the same slip does not keep it from the goal.
@@ -40,7 +51,21 @@ TEST(OptimalPolicy, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
   for (int row = 0; row < 14; ++row) open_text += std::string(16, '.') + "\n";
   open_text += "S" + std::string(15, '.') + "\n";
   const GridMap open = parse_map(open_text, "open16");
-  EXPECT_LT(optimal_policy_steps_to_goal(open, 0.6, 0.9, 3000), 100.0);
+  EXPECT_LT(optimal_policy_outcome(GridWorld(open, 0.6), 0.9).steps, 100.0);
+}
+
+TEST(OptimalPolicy, TheFewestCollisionPolicyTradesStepsForCollisions) {
+  // corridors16 at rc 0.9, gamma 0.95. The figures are those of tools/reference_policies.py,
+  // an independent implementation in numpy (its value iteration and linear solve):
+  // optimal 34.9 steps and 0.4305 collisions, fewest-collision 35.5 and 0.3948.
+  const GridWorld world(load_map(kMaps + "corridors16.txt"), 0.9);
+  const PolicyOutcome optimal = optimal_policy_outcome(world, 0.95);
+  const PolicyOutcome fewest = fewest_collision_outcome(world);
+  EXPECT_NEAR(optimal.steps, 34.9, 0.05);
+  EXPECT_NEAR(optimal.collisions, 0.4305, 5e-5);
+  EXPECT_NEAR(fewest.steps, 35.5, 0.05);
+  EXPECT_NEAR(fewest.collisions, 0.3948, 5e-5);
+  EXPECT_LT(fewest.collisions, optimal.collisions);
 }
 
 }  // namespace
