@@ -400,6 +400,27 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
     }
     md << "\n\nFigures 5–8: `fig5_path_rc0.99.png`, `fig6_path_rc0.60.png`, `fig7_collisions_rc0.99.png`, "
           "`fig8_convergence_rc0.99.png`; data in `section4_3_density.csv`.\n\n";
+    // The controls: the same worlds' reference policies, solved exactly with no learner.
+    const bool controls = std::all_of(res43.begin(), res43.end(),
+                                      [&](const auto& kv) { return results.random_reference.count(kv.first) > 0; });
+    if (controls) {
+      std::string csv = "rc,obstacles,optimal_path_length,optimal_collisions,fewest_collision_path_length,fewest_collisions\n";
+      md << "Controls, solved exactly from the same worlds' slip models with no learner (as in Section 4.2), the mean "
+            "over the " << worlds << " worlds of a density:\n\n| rc | obstacles | optimal policy path | optimal policy "
+            "collisions | fewest-collision policy path | fewest collisions |\n|---|---|---|---|---|---|\n";
+      const auto cell = [](double v) { return std::isfinite(v) ? report_number(v, kDigits) : std::string("never"); };
+      for (const auto& [key, unused] : res43) {
+        const PaperResults::Reference& ref = results.random_reference.at(key);
+        md << "| " << rc_tag(key.first) << " | " << key.second << " | " << cell(ref.optimal.steps) << " | "
+           << cell(ref.optimal.collisions) << " | " << cell(ref.fewest_collisions.steps) << " | "
+           << cell(ref.fewest_collisions.collisions) << " |\n";
+        csv += rc_tag(key.first) + "," + std::to_string(key.second) + "," + shortest_number(ref.optimal.steps) + "," +
+               shortest_number(ref.optimal.collisions) + "," + shortest_number(ref.fewest_collisions.steps) + "," +
+               shortest_number(ref.fewest_collisions.collisions) + "\n";
+      }
+      md << "\nData in `section4_3_controls.csv`.\n\n";
+      files.add("section4_3_controls.csv", csv);
+    }
   }
   if (want("maps")) md << corridor_family_section(results);
   md << "## Cost\n\n" << results.env_steps

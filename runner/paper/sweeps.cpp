@@ -15,13 +15,23 @@ namespace {
 
 constexpr const char* kCommandLine = "<command line>";
 
-// The reference policies of the world a run's effective scenario describes.
+// The reference policies of the worlds a run's effective scenario describes, the mean over
+// them (+infinity when one world's policy never reaches the goal).
 PaperResults::Reference reference_policies(const std::filesystem::path& scenario_file) {
   const std::string text = read_file(scenario_file);
   const config::GridScenario s =
       config::read_grid_scenario(config::parse_document(text, scenario_file.string(), {}), scenario_file.parent_path());
-  const grid::GridWorld world = build_worlds(s).front();
-  return {grid::optimal_policy_outcome(world, s.learner.gamma), grid::fewest_collision_outcome(world)};
+  const std::vector<grid::GridWorld> worlds = build_worlds(s);
+  PaperResults::Reference mean;
+  const auto add = [&](grid::PolicyOutcome& to, const grid::PolicyOutcome& o) {
+    to.steps += o.steps / static_cast<double>(worlds.size());
+    to.collisions += o.collisions / static_cast<double>(worlds.size());
+  };
+  for (const grid::GridWorld& world : worlds) {
+    add(mean.optimal, grid::optimal_policy_outcome(world, s.learner.gamma));
+    add(mean.fewest_collisions, grid::fewest_collision_outcome(world));
+  }
+  return mean;
 }
 
 // Sets [set] `key` to `text` (from the command line), or adds it.
@@ -193,11 +203,12 @@ PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
     });
   if (out.scale.wants("4.3"))
     part("sweep-4.3", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,
-                          const std::filesystem::path&) {
+                          const std::filesystem::path& run_dir) {
       const std::string k = "world.random.obstacles";
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       const auto n = value_of<int>(run.values[axis_of(plan, k, file)], k, file);
       append(out.random_worlds[{rc, n}], std::move(results));
+      if (!out.random_reference.count({rc, n})) out.random_reference[{rc, n}] = reference_policies(run_dir / "scenario.toml");
     });
   if (out.scale.wants("maps"))
     part("sweep-maps", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,

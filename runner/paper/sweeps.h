@@ -69,12 +69,14 @@ struct PaperResults {
   // Sections 4.2/4.4 by rc, and Section 4.3 by (rc, obstacles); the algorithms of a
   // configuration in the order of the sweep's algorithm axis.
   std::map<double, std::vector<AlgorithmResult>> corridor;
-  // The controls beside Sections 4.2/4.4's learners: the world's two reference policies by
-  // rc, solved from a run's scenario (sim/gridworld/optimal_policy.h) with its learners' γ.
+  // The controls beside the learners: a configuration's two reference policies, solved from
+  // a run's scenario (sim/gridworld/optimal_policy.h) with its learners' γ; the mean over its
+  // worlds (Section 4.3: the ten of a density).
   struct Reference {
     grid::PolicyOutcome optimal, fewest_collisions;
   };
   std::map<double, Reference> corridor_reference;
+  std::map<std::pair<double, int>, Reference> random_reference;
   std::map<std::pair<double, int>, std::vector<AlgorithmResult>> random_worlds;
   // The corridor family: each member's `world` value (TOML text) in the sweep's order, and
   // results by (member index, rc).

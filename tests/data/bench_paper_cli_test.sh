@@ -11,7 +11,7 @@ satsim=$1 work=$2
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
 tiny="--learners 2 --epochs 100 --quiet"
-files="report.md section4_2_table.csv section4_2_curves.csv section4_3_density.csv sweep-4.2/results.csv
+files="report.md section4_2_table.csv section4_2_curves.csv section4_3_density.csv section4_3_controls.csv sweep-4.2/results.csv
        sweep-4.2/report.md sweep-4.3/results.csv sweep-4.3/report.md"
 same() {  # same FOLDER: its files equal those of $work/one
   for f in $files; do
@@ -29,6 +29,8 @@ grep -q '^| path length | control: optimal policy, solved | – | 161742 | – |
   || fail "no optimal-policy control row"
 grep -q '^| collisions | control: fewest-collision policy, solved | – | 2.72 | – | 0.316 | – | 0.0271 |$' "$work/one/report.md" \
   || fail "no fewest-collision control row"
+grep -q '^| 0.99 | 5 | 30.4 | 0.0156 | 30.4 | 0.0156 |$' "$work/one/report.md" || fail "no Section 4.3 control row"
+[ -s "$work/one/section4_3_controls.csv" ] || fail "no section4_3_controls.csv"
 grep -q '^## Section 4.4' "$work/one/report.md" || fail "no Section 4.4 table"
 # Section 4.4's collisions carry their interval: "| 0.60 | a ± b | c ± d | ..."
 sed -n '/^## Section 4.4/,/^## Section 4.3/p' "$work/one/report.md" | grep -Eq '^\| 0\.60 \| [0-9.]+ ± [0-9.]+ \| [0-9.]+ ± [0-9.]+ \|' \

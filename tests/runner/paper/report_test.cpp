@@ -203,6 +203,33 @@ PaperResults section_4_3() {
   return r;
 }
 
+// Section 4.3's controls: one row a density in (rc, obstacles) order, rounded as the tables,
+// "never" for a policy that never reaches the goal, and their CSV; none without references.
+TEST(PaperReport, Section43ControlsByHand) {
+  const NoGnuplot no_gnuplot;
+  PaperResults r = section_4_3();
+  const fs::path bare_out = kRoot.fresh("s43_bare");
+  const std::string bare = write_paper_report(r, bare_out);
+  EXPECT_EQ(bare.find("Controls, solved"), std::string::npos);
+  EXPECT_TRUE(fs::exists(bare_out / "section4_3_density.csv"));
+  EXPECT_FALSE(fs::exists(bare_out / "section4_3_controls.csv"));
+  for (const auto& [key, unused] : r.random_worlds) r.random_reference[key] = {{30.4, 0.015625}, {30.45, 0.0155}};
+  r.random_reference[{0.6, 25}] = {{33970.4, 34.83}, {71.84, 2.916}};
+  r.random_reference[{0.6, 65}].optimal.steps = std::numeric_limits<double>::infinity();
+  const fs::path out = kRoot.fresh("s43_controls");
+  const std::string md = write_paper_report(r, out);
+  EXPECT_NE(md.find("| rc | obstacles | optimal policy path | optimal policy collisions | fewest-collision policy path "
+                    "| fewest collisions |\n|---|---|---|---|---|---|\n| 0.60 | 5 | 30.4 | 0.0156 | 30.4 | 0.0155 |\n"
+                    "| 0.60 | 15 | 30.4 | 0.0156 | 30.4 | 0.0155 |\n| 0.60 | 25 | 33970 | 34.8 | 71.8 | 2.92 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 0.60 | 65 | never | 0.0156 | 30.4 | 0.0155 |\n| 0.99 | 5 |"), std::string::npos) << md;
+  const std::string csv = read_file(out / "section4_3_controls.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n', csv.find('\n') + 1) + 1),
+            "rc,obstacles,optimal_path_length,optimal_collisions,fewest_collision_path_length,fewest_collisions\n"
+            "0.60,5,30.4,0.015625,30.45,0.0155\n");
+}
+
 TEST(PaperReport, Section43TableAndDensityCsvByHand) {
   const NoGnuplot no_gnuplot;
   const fs::path out = kRoot.fresh("s43");
