@@ -27,22 +27,14 @@ import sys
 import numpy as np
 
 import satsim
+from collision_sources import transitions
 
 ACTIONS = 4
 
 
 def moves_to_goal(det):
     """For every open cell, the fewest moves to the goal without slips, and each move's cell."""
-    succ = {}
-    for cell in range(det.num_states):
-        try:
-            det.reset(options={"start": cell})
-        except ValueError:
-            continue  # a wall or the goal: not a start cell
-        for a in range(ACTIONS):
-            det.reset(options={"start": cell})
-            nxt, _, goal, _, _ = det.step(a)
-            succ[(cell, a)] = (nxt, goal)
+    succ = {key: (nxt, goal) for key, (nxt, _, goal) in transitions(det).items()}
     dist = collections.defaultdict(lambda: float("inf"))
     into = collections.defaultdict(list)
     frontier = collections.deque()
