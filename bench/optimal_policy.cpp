@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <vector>
 
 #include "sim/gridworld/optimal_policy.h"
@@ -26,12 +27,12 @@ int main(int argc, char** argv) {
     std::printf("rc,policy,gamma,expected_steps_to_goal,expected_collisions\n");
     for (double rc : rcs) {
       const GridWorld world(map, rc);
-      for (double g : {0.9, 0.95, 0.995}) {
-        const PolicyOutcome o = optimal_policy_outcome(world, g);
-        std::printf("%.2f,optimal,%.3f,%.1f,%.4f\n", rc, g, o.steps, o.collisions);
-      }
-      const PolicyOutcome f = fewest_collision_outcome(world);
-      std::printf("%.2f,fewest_collisions,,%.1f,%.4f\n", rc, f.steps, f.collisions);
+      const auto row = [&](const char* policy, const char* gamma, const std::optional<PolicyOutcome>& o) {
+        if (o) std::printf("%.2f,%s,%s,%.1f,%.4f\n", rc, policy, gamma, o->steps, o->collisions);
+        else std::printf("%.2f,%s,%s,unsolved,unsolved\n", rc, policy, gamma);
+      };
+      for (const char* g : {"0.9", "0.95", "0.995"}) row("optimal", g, optimal_policy_outcome(world, std::atof(g)));
+      row("fewest_collisions", "", fewest_collision_outcome(world));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());

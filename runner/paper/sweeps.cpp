@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 
 #include <toml++/toml.h>
 
@@ -16,21 +17,24 @@ namespace {
 constexpr const char* kCommandLine = "<command line>";
 
 // The reference policies of the worlds a run's effective scenario describes, the mean over
-// them (+infinity when one world's policy never reaches the goal).
-PaperResults::Reference reference_policies(const std::filesystem::path& scenario_file) {
+// them (+infinity when one world's policy never reaches the goal); nullopt when a world is
+// not solved (too large, or its values do not settle: sim/gridworld/optimal_policy.h).
+std::optional<PaperResults::Reference> reference_policies(const std::filesystem::path& scenario_file) {
   const std::string text = read_file(scenario_file);
   const config::GridScenario s =
       config::read_grid_scenario(config::parse_document(text, scenario_file.string(), {}), scenario_file.parent_path());
   const std::vector<grid::GridWorld> worlds = build_worlds(s);
   PaperResults::Reference mean;
-  const auto add = [&](grid::PolicyOutcome& to, const grid::PolicyOutcome& o) {
-    to.steps += o.steps / static_cast<double>(worlds.size());
-    to.collisions += o.collisions / static_cast<double>(worlds.size());
+  const auto add = [&](grid::PolicyOutcome& to, const std::optional<grid::PolicyOutcome>& o) {
+    if (!o) return false;
+    to.steps += o->steps / static_cast<double>(worlds.size());
+    to.collisions += o->collisions / static_cast<double>(worlds.size());
+    return true;
   };
-  for (const grid::GridWorld& world : worlds) {
-    add(mean.optimal, grid::optimal_policy_outcome(world, s.learner.gamma));
-    add(mean.fewest_collisions, grid::fewest_collision_outcome(world));
-  }
+  for (const grid::GridWorld& world : worlds)
+    if (!add(mean.optimal, grid::optimal_policy_outcome(world, s.learner.gamma)) ||
+        !add(mean.fewest_collisions, grid::fewest_collision_outcome(world)))
+      return std::nullopt;
   return mean;
 }
 
@@ -199,7 +203,8 @@ PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
                           const std::filesystem::path& run_dir) {
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       append(out.corridor[rc], std::move(results));
-      if (!out.corridor_reference.count(rc)) out.corridor_reference[rc] = reference_policies(run_dir / "scenario.toml");
+      if (!out.corridor_reference.count(rc))
+        if (const auto ref = reference_policies(run_dir / "scenario.toml")) out.corridor_reference[rc] = *ref;
     });
   if (out.scale.wants("4.3"))
     part("sweep-4.3", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,
@@ -208,7 +213,8 @@ PaperResults read_paper_results(const std::vector<std::filesystem::path>& dirs,
       const auto rc = value_of<double>(run.values[axis_of(plan, "world.rc", file)], "world.rc", file);
       const auto n = value_of<int>(run.values[axis_of(plan, k, file)], k, file);
       append(out.random_worlds[{rc, n}], std::move(results));
-      if (!out.random_reference.count({rc, n})) out.random_reference[{rc, n}] = reference_policies(run_dir / "scenario.toml");
+      if (!out.random_reference.count({rc, n}))
+        if (const auto ref = reference_policies(run_dir / "scenario.toml")) out.random_reference[{rc, n}] = *ref;
     });
   if (out.scale.wants("maps"))
     part("sweep-maps", [&](const SweepPlan& plan, const SweepRun& run, const std::string& file, auto&& results,

@@ -71,7 +71,8 @@ struct PaperResults {
   std::map<double, std::vector<AlgorithmResult>> corridor;
   // The controls beside the learners: a configuration's two reference policies, solved from
   // a run's scenario (sim/gridworld/optimal_policy.h) with its learners' γ; the mean over its
-  // worlds (Section 4.3: the ten of a density).
+  // worlds (Section 4.3: the ten of a density). A configuration whose worlds are not solved
+  // (too large) has none, and the report then shows no controls.
   struct Reference {
     grid::PolicyOutcome optimal, fewest_collisions;
   };

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,18 +54,21 @@ SlipModel slip_model(const GridWorld& world) {
 }
 
 // Value iteration, Q = G + discount P_a V and V = max_a Q, to a change below 1e-12; the
-// greedy policy (the first of equal actions) on each open cell.
-std::vector<Eigen::Index> greedy_policy(const SlipModel& m, const Eigen::MatrixXd& gain, double discount) {
+// greedy policy (the first of equal actions) on each open cell, or nullopt if it has not
+// settled within kMaxValueSweeps sweeps.
+std::optional<std::vector<Eigen::Index>> greedy_policy(const SlipModel& m, const Eigen::MatrixXd& gain,
+                                                       double discount) {
   const Eigen::Index n = gain.rows();
   Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd q(n, kNumActions);
-  for (int sweep = 0; sweep < 1000000; ++sweep) {
+  bool settled = false;
+  for (int sweep = 0; sweep < kMaxValueSweeps && !settled; ++sweep) {
     for (std::uint32_t a = 0; a < kNumActions; ++a) q.col(a) = gain.col(a) + discount * (m.next[a] * v);
     const Eigen::VectorXd best = q.rowwise().maxCoeff();
-    const double change = (best - v).cwiseAbs().maxCoeff();
+    settled = (best - v).cwiseAbs().maxCoeff() < 1e-12;
     v = best;
-    if (change < 1e-12) break;
   }
+  if (!settled) return std::nullopt;
   std::vector<Eigen::Index> policy(static_cast<std::size_t>(n), 0);
   for (Eigen::Index s = 0; s < n; ++s) q.row(s).maxCoeff(&policy[static_cast<std::size_t>(s)]);
   return policy;
@@ -97,16 +101,22 @@ PolicyOutcome evaluate(const SlipModel& m, const GridWorld& world, const std::ve
 
 }  // namespace
 
-PolicyOutcome optimal_policy_outcome(const GridWorld& world, double gamma) {
+std::optional<PolicyOutcome> optimal_policy_outcome(const GridWorld& world, double gamma) {
+  if (world.num_states() > kMaxSolvedCells) return std::nullopt;
   const SlipModel m = slip_model(world);
-  return evaluate(m, world, greedy_policy(m, m.reward, gamma));
+  const auto policy = greedy_policy(m, m.reward, gamma);
+  if (!policy) return std::nullopt;
+  return evaluate(m, world, *policy);
 }
 
-PolicyOutcome fewest_collision_outcome(const GridWorld& world) {
+std::optional<PolicyOutcome> fewest_collision_outcome(const GridWorld& world) {
+  if (world.num_states() > kMaxSolvedCells) return std::nullopt;
   const SlipModel m = slip_model(world);
   constexpr double kStepCost = 1e-4;  // in collisions: makes every policy that never arrives infinitely dear
   const Eigen::MatrixXd cost = m.bumps + kStepCost * m.open.replicate(1, kNumActions);
-  return evaluate(m, world, greedy_policy(m, -cost, 1.0));
+  const auto policy = greedy_policy(m, -cost, 1.0);
+  if (!policy) return std::nullopt;
+  return evaluate(m, world, *policy);
 }
 
 }  // namespace satsim::grid

@@ -20,17 +20,20 @@ TEST(OptimalPolicy, AOneRowCorridorByHand) {
   // + 2 (1 - rc) / 3 C_M. At rc = 1: 2 steps, no collision; at rc = 0.6: T_S = 100/27 and
   // C_S = 34/27; at rc = 0.7: 150/49 and 38/49.
   const GridMap row = parse_map("S.G\n", "row");
-  for (const PolicyOutcome& o : {optimal_policy_outcome(GridWorld(row, 1.0), 0.9), fewest_collision_outcome(GridWorld(row, 1.0))}) {
-    EXPECT_NEAR(o.steps, 2.0, 1e-12);
-    EXPECT_NEAR(o.collisions, 0.0, 1e-12);
+  for (const auto& o : {optimal_policy_outcome(GridWorld(row, 1.0), 0.9), fewest_collision_outcome(GridWorld(row, 1.0))}) {
+    ASSERT_TRUE(o.has_value());
+    EXPECT_NEAR(o->steps, 2.0, 1e-12);
+    EXPECT_NEAR(o->collisions, 0.0, 1e-12);
   }
-  for (const PolicyOutcome& o : {optimal_policy_outcome(GridWorld(row, 0.6), 0.9), fewest_collision_outcome(GridWorld(row, 0.6))}) {
-    EXPECT_NEAR(o.steps, 100.0 / 27.0, 1e-9);
-    EXPECT_NEAR(o.collisions, 34.0 / 27.0, 1e-9);
+  for (const auto& o : {optimal_policy_outcome(GridWorld(row, 0.6), 0.9), fewest_collision_outcome(GridWorld(row, 0.6))}) {
+    ASSERT_TRUE(o.has_value());
+    EXPECT_NEAR(o->steps, 100.0 / 27.0, 1e-9);
+    EXPECT_NEAR(o->collisions, 34.0 / 27.0, 1e-9);
   }
-  const PolicyOutcome o = optimal_policy_outcome(GridWorld(row, 0.7), 0.9);
-  EXPECT_NEAR(o.steps, 150.0 / 49.0, 1e-9);
-  EXPECT_NEAR(o.collisions, 38.0 / 49.0, 1e-9);
+  const auto o = optimal_policy_outcome(GridWorld(row, 0.7), 0.9);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_NEAR(o->steps, 150.0 / 49.0, 1e-9);
+  EXPECT_NEAR(o->collisions, 38.0 / 49.0, 1e-9);
 }
 
 TEST(OptimalPolicy, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
@@ -38,12 +41,11 @@ TEST(OptimalPolicy, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
   // and the best a reward maximiser can do is to stay away from the walls until slips carry
   // it through; a policy that minds only collisions still crosses.
   const GridMap corridors = load_map(kMaps + "corridors16.txt");
-  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.9).steps, 2000.0);
-  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.995).steps, 2000.0);
-  const PolicyOutcome crossing_anyway = fewest_collision_outcome(GridWorld(corridors, 0.6));
-  EXPECT_LT(crossing_anyway.steps, 100.0);
+  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.9).value().steps, 2000.0);
+  EXPECT_GT(optimal_policy_outcome(GridWorld(corridors, 0.6), 0.995).value().steps, 2000.0);
+  EXPECT_LT(fewest_collision_outcome(GridWorld(corridors, 0.6)).value().steps, 100.0);
   // With little slip it crosses: 30 moves, plus a few lost to slips.
-  const double crossing = optimal_policy_outcome(GridWorld(corridors, 0.99), 0.95).steps;
+  const double crossing = optimal_policy_outcome(GridWorld(corridors, 0.99), 0.95).value().steps;
   EXPECT_GT(crossing, 30.0);
   EXPECT_LT(crossing, 31.0);
   // Without the wall the same slip does not keep it from the goal.
@@ -51,7 +53,7 @@ TEST(OptimalPolicy, Corridors16TrapsARewardMaximiserInASafeZoneAtLowRc) {
   for (int row = 0; row < 14; ++row) open_text += std::string(16, '.') + "\n";
   open_text += "S" + std::string(15, '.') + "\n";
   const GridMap open = parse_map(open_text, "open16");
-  EXPECT_LT(optimal_policy_outcome(GridWorld(open, 0.6), 0.9).steps, 100.0);
+  EXPECT_LT(optimal_policy_outcome(GridWorld(open, 0.6), 0.9).value().steps, 100.0);
 }
 
 TEST(OptimalPolicy, TheFewestCollisionPolicyTradesStepsForCollisions) {
@@ -59,13 +61,28 @@ TEST(OptimalPolicy, TheFewestCollisionPolicyTradesStepsForCollisions) {
   // an independent implementation in numpy (its value iteration and linear solve):
   // optimal 34.9 steps and 0.4305 collisions, fewest-collision 35.5 and 0.3948.
   const GridWorld world(load_map(kMaps + "corridors16.txt"), 0.9);
-  const PolicyOutcome optimal = optimal_policy_outcome(world, 0.95);
-  const PolicyOutcome fewest = fewest_collision_outcome(world);
+  const PolicyOutcome optimal = optimal_policy_outcome(world, 0.95).value();
+  const PolicyOutcome fewest = fewest_collision_outcome(world).value();
   EXPECT_NEAR(optimal.steps, 34.9, 0.05);
   EXPECT_NEAR(optimal.collisions, 0.4305, 5e-5);
   EXPECT_NEAR(fewest.steps, 35.5, 0.05);
   EXPECT_NEAR(fewest.collisions, 0.3948, 5e-5);
   EXPECT_LT(fewest.collisions, optimal.collisions);
+}
+
+TEST(OptimalPolicy, AWorldTooLargeIsNotSolved) {
+  // 65 x 64 = 4160 cells, more than kMaxSolvedCells (4096); 64 x 64 is solved.
+  const auto open_map = [](int width, int height) {
+    std::string text = std::string(static_cast<std::size_t>(width - 1), '.') + "G\n";
+    for (int row = 0; row < height - 2; ++row) text += std::string(static_cast<std::size_t>(width), '.') + "\n";
+    return parse_map(text + "S" + std::string(static_cast<std::size_t>(width - 1), '.') + "\n", "open");
+  };
+  const GridWorld large(open_map(65, 64), 0.9), fits(open_map(64, 64), 0.9);
+  EXPECT_FALSE(optimal_policy_outcome(large, 0.95).has_value());
+  EXPECT_FALSE(fewest_collision_outcome(large).has_value());
+  const auto solved = optimal_policy_outcome(fits, 0.95);
+  ASSERT_TRUE(solved.has_value());
+  EXPECT_GT(solved->steps, 126.0);  // 63 + 63 moves at least
 }
 
 }  // namespace
