@@ -25,6 +25,9 @@ using learner::Algorithm;
 // Significant digits in the report: three for a value, two for a spread.
 constexpr int kDigits = 3, kSpreadDigits = 2;
 
+// A reference policy's solved figure in a table: "never" when it does not reach the goal.
+std::string solved_number(double v) { return std::isfinite(v) ? report_number(v, kDigits) : "never"; }
+
 constexpr std::array<double, 3> kRc42 = {0.6, 0.9, 0.99};
 constexpr std::array<double, 2> kRc43 = {0.6, 0.99};
 constexpr std::array<int, 7> kDensities = {5, 15, 25, 35, 45, 55, 65};
@@ -250,7 +253,7 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
             const PaperResults::Reference& ref = results.corridor_reference.at(rc);
             const grid::PolicyOutcome& o = c == 0 ? ref.optimal : ref.fewest_collisions;
             const double v = metric == 0 ? o.steps : o.collisions;
-            md << " | – | " << (std::isfinite(v) ? report_number(v, kDigits) : "never");
+            md << " | – | " << solved_number(v);
             table += metric_key + "," + (c == 0 ? "optimal_policy" : "fewest_collision_policy") + "," + rc_tag(rc) +
                      ",," + shortest_number(v) + ",\n";
           }
@@ -408,12 +411,11 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
       md << "Controls, solved exactly from the same worlds' slip models with no learner (as in Section 4.2), the mean "
             "over the " << worlds << " worlds of a density:\n\n| rc | obstacles | optimal policy path | optimal policy "
             "collisions | fewest-collision policy path | fewest collisions |\n|---|---|---|---|---|---|\n";
-      const auto cell = [](double v) { return std::isfinite(v) ? report_number(v, kDigits) : std::string("never"); };
       for (const auto& [key, unused] : res43) {
         const PaperResults::Reference& ref = results.random_reference.at(key);
-        md << "| " << rc_tag(key.first) << " | " << key.second << " | " << cell(ref.optimal.steps) << " | "
-           << cell(ref.optimal.collisions) << " | " << cell(ref.fewest_collisions.steps) << " | "
-           << cell(ref.fewest_collisions.collisions) << " |\n";
+        md << "| " << rc_tag(key.first) << " | " << key.second << " | " << solved_number(ref.optimal.steps) << " | "
+           << solved_number(ref.optimal.collisions) << " | " << solved_number(ref.fewest_collisions.steps) << " | "
+           << solved_number(ref.fewest_collisions.collisions) << " |\n";
         csv += rc_tag(key.first) + "," + std::to_string(key.second) + "," + shortest_number(ref.optimal.steps) + "," +
                shortest_number(ref.optimal.collisions) + "," + shortest_number(ref.fewest_collisions.steps) + "," +
                shortest_number(ref.fewest_collisions.collisions) + "\n";
