@@ -70,6 +70,24 @@ TEST(OptimalPolicy, TheFewestCollisionPolicyTradesStepsForCollisions) {
   EXPECT_LT(fewest.collisions, optimal.collisions);
 }
 
+TEST(OptimalPolicy, ValuesThatDoNotSettleAreNotSolved) {
+  // "S.G" at rc 0.99 with a reward of +1 a step and nothing for the goal or a bump: the best
+  // policy puts the goal off, pushing West everywhere (at S North, South and West tie). Then
+  // p = (1 - rc) / 3 = 1/300: S moves to M with p; M goes back to S with rc, stays with 2p
+  // (North and South bump) and ends with p. So T_S = 1/p + T_M and p T_M = 1 + rc / p,
+  // T_M = 89 400, T_S = 89 700; the bumps, rc + 2p at S and 2p at M, give C_S = 299 + C_M and
+  // p C_M = 2p + 299 rc, C_M = 88 805, C_S = 89 104. Value iteration contracts by gamma
+  // times the largest eigenvalue of that chain, 0.999985: at gamma 0.9 it settles, at
+  // 0.99999 a sweep still changes the values by about 0.08 (0.999975^100000) at the last.
+  const GridRewards stay_out{.goal = 0.0, .collision = 0.0, .step = 1.0, .hazard = 0.0};
+  const GridWorld world(parse_map("S.G\n", "row"), 0.99, stay_out);
+  const auto settled = optimal_policy_outcome(world, 0.9);
+  ASSERT_TRUE(settled.has_value());
+  EXPECT_NEAR(settled->steps, 89700.0, 1e-3);  // the system I - P_pi has a condition number near 10^5
+  EXPECT_NEAR(settled->collisions, 89104.0, 1e-3);
+  EXPECT_FALSE(optimal_policy_outcome(world, 0.99999).has_value());
+}
+
 TEST(OptimalPolicy, AWorldTooLargeIsNotSolved) {
   // 65 x 64 = 4160 cells, more than kMaxSolvedCells (4096); 64 x 64 is solved.
   const auto open_map = [](int width, int height) {
