@@ -197,8 +197,12 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
       md << " `a ± b` in the Section 4.3 table and the error bars of Figures 5–8 are the mean and one standard "
             "deviation across the "
          << worlds << " worlds of a density, as the paper's error bars.";
-    if (want("4.2")) md << " The band in Figure 4 is the 95 % t-interval of the mean across learners.";
-    md << " Bars and bands stop at 0, as every quantity shown is non-negative.\n\n";
+    if (want("4.3")) md << " Bars stop at 0, as every quantity shown is non-negative.";
+    if (want("4.2"))
+      md << " The band in Figure 4 is the 95 % t-interval of the mean across learners. Its collision axis is "
+            "logarithmic, so that the early trials' thousands and the steady state's hundredths both show; a mean or "
+            "band end below 0.001 is drawn at 0.001.";
+    md << "\n\n";
   }
 
   // ---- Sections 4.2 and 4.4: the handcrafted corridor world.
@@ -290,8 +294,8 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
         }
         md << " |\n";
       }
-      md << "\nFigure 4 (collisions per test trial against epoch, rc = 0.99): `fig4_collisions_rc0.99.png`, data "
-            "in `section4_2_curves.csv`.\n\n";
+      md << "\nFigure 4 (collisions per test trial against epoch, rc = 0.99, logarithmic axis): "
+            "`fig4_collisions_rc0.99.png`, data in `section4_2_curves.csv`.\n\n";
     }
     if (want("4.4")) {
       md << "## Section 4.4: satisficing against softmax on normalised μA − μR\n\nSteady collisions are the mean "
@@ -437,19 +441,23 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
     note = "\nNo PNG plots: gnuplot is not installed (`apt-get install gnuplot-nox`); the CSVs hold the data.\n";
   } else {
     bool ok = true;
-    // Lower ends are cut at 0: a mean minus its spread below 0 is no value the quantity can take.
+    // Lower ends are cut at 0 (Figures 5-8) or at the log axis's floor (Figure 4): a mean minus its spread
+    // below 0 is no value the quantity can take. Figure 4 is logarithmic because early test trials run until
+    // the goal and collide thousands of times, which on a linear axis flattens the steady state's hundredths.
     if (want("4.2"))
       ok &= plot(out, "fig4_collisions_rc0.99",
                  "set title \"Figure 4: collisions per test trial, corridor world, rc = 0.99\\nmean over " +
-                     std::to_string(k42) + " learners, band: 95 % t-interval of the mean\"\n"
-                 "set xlabel 'learning epochs completed'\nset ylabel 'collisions per test trial'\n"
-                 "set yrange [0:*]\nset style fill transparent solid 0.2 noborder\n"
+                     std::to_string(k42) + " learners, band: 95 % t-interval; below 0.001 drawn at 0.001\"\n"
+                 "set xlabel 'learning epochs completed'\nset ylabel 'collisions per test trial (log scale)'\n"
+                 "set logscale y\nset yrange [0.001:*]\nset format y '%g'\n"
+                 "set style fill transparent solid 0.2 noborder\n"
+                 "above_floor(v) = v > 0.001 ? v : 0.001\n"
                  "names = 'satisficing softmax greedy'\n"
                  "at(i) = strcol(1) eq '0.99' && strcol(2) eq word(names, i)\n"
-                 "plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):($5 > $6 ? $5 - $6 : 0):($5 + $6) "
-                 "with filledcurves lc i notitle, \\\n"
-                 "     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):5 with lines lc i lw 2 "
-                 "title word(names, i)\n");
+                 "plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):"
+                 "(above_floor($5 - $6)):(above_floor($5 + $6)) with filledcurves lc i notitle, \\\n"
+                 "     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):(above_floor($5)) "
+                 "with lines lc i lw 2 title word(names, i)\n");
     if (want("4.3")) {
       struct Figure {
         const char* file;
@@ -458,26 +466,34 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
         bool converged_only;  // the convergence epoch: only where a world converged (column 10 > 0)
         const char* title;
         const char* ylabel;
+        // 0: a linear axis from 0. Else a logarithmic axis from this value, for a figure whose means span
+        // orders of magnitude (Figure 6: softmax's safe-zone paths beside satisficing's hundred steps).
+        double log_floor;
       };
       const char* path = "path length per test trial (steps)";
       const Figure figs[] = {
-          {"fig5_path_rc0.99", "0.99", 4, false, "Figure 5: path length, rc = 0.99", path},
-          {"fig6_path_rc0.60", "0.60", 4, false, "Figure 6: path length, rc = 0.60", path},
-          {"fig7_collisions_rc0.99", "0.99", 6, false, "Figure 7: collisions, rc = 0.99", "collisions per test trial"},
+          {"fig5_path_rc0.99", "0.99", 4, false, "Figure 5: path length, rc = 0.99", path, 0},
+          {"fig6_path_rc0.60", "0.60", 4, false, "Figure 6: path length, rc = 0.60", path, 10},
+          {"fig7_collisions_rc0.99", "0.99", 6, false, "Figure 7: collisions, rc = 0.99", "collisions per test trial",
+           0},
           {"fig8_convergence_rc0.99", "0.99", 8, true,
-           "Figure 8: convergence epoch, rc = 0.99 (worlds that converged)", "convergence epoch (learning epochs)"}};
+           "Figure 8: convergence epoch, rc = 0.99 (worlds that converged)", "convergence epoch (learning epochs)", 0}};
       for (const Figure& f : figs) {
         const std::string col = std::to_string(f.column), mean = "$" + col, sd = "$" + std::to_string(f.column + 1);
         const std::string shown = "strcol(1) eq '" + std::string(f.rc) + "'" + (f.converged_only ? " && $10 > 0" : "");
+        const bool log_axis = f.log_floor > 0;
+        const std::string low = log_axis ? shortest_number(f.log_floor) : "0";
         ok &= plot(out, f.file,
                    std::string("set title \"") + f.title + "\\nmean over " + worlds +
-                       " worlds, bars: ± 1 sd across worlds\"\n" +
+                       " worlds, bars: ± 1 sd across worlds" + (log_axis ? ", cut at " + low : "") + "\"\n" +
                        "set xlabel 'obstacles (of 256 cells)'\nset ylabel '" + f.ylabel +
-                       "'\nset xrange [0:70]\nset yrange [0:*]\nnames = 'satisficing softmax'\n" +
+                       (log_axis ? ", log scale" : "") + "'\nset xrange [0:70]\n" +
+                       (log_axis ? "set logscale y\nset format y '%g'\n" : "") + "set yrange [" + low +
+                       ":*]\nnames = 'satisficing softmax'\n" +
                        // Each algorithm 0.6 obstacles off its density, so the two bars do not overlap.
                        "plot for [i=1:2] 'section4_3_density.csv' using (" + shown +
-                       " && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):" + col + ":(" + mean + " > " +
-                       sd + " ? " + mean + " - " + sd + " : 0):(" + mean + " + " + sd +
+                       " && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):" + col + ":(" + mean + " - " +
+                       sd + " > " + low + " ? " + mean + " - " + sd + " : " + low + "):(" + mean + " + " + sd +
                        ") with yerrorlines lc i title word(names, i)\n");
       }
     }

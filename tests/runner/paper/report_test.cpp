@@ -261,6 +261,26 @@ TEST(PaperReport, Section43TableAndDensityCsvByHand) {
   EXPECT_FALSE(fs::exists(out / "section4_2_curves.csv"));
 }
 
+// Figure 6 spans orders of magnitude (softmax's safe-zone paths beside satisficing's hundred
+// steps), so its axis is logarithmic from 10 steps and its bars are cut there, not at 0; Figure 5
+// stays linear from 0. The scripts are only written where gnuplot is found.
+TEST(PaperReport, Figure6IsLogarithmicFrom10AndFigure5LinearFrom0) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path out = kRoot.fresh("figure_axes");
+  const std::string md = write_paper_report(section_4_3(), out);
+  EXPECT_EQ(md.find("Some plots failed"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out / "fig6_path_rc0.60.png"));
+  const std::string fig6 = read_file(out / "fig6_path_rc0.60.gp");
+  EXPECT_NE(fig6.find("\nset logscale y\n"), std::string::npos) << fig6;
+  EXPECT_NE(fig6.find("\nset yrange [10:*]\n"), std::string::npos) << fig6;
+  EXPECT_NE(fig6.find(":4:($4 - $5 > 10 ? $4 - $5 : 10):($4 + $5)"), std::string::npos) << fig6;
+  EXPECT_NE(fig6.find("log scale'"), std::string::npos) << fig6;
+  const std::string fig5 = read_file(out / "fig5_path_rc0.99.gp");
+  EXPECT_EQ(fig5.find("logscale"), std::string::npos) << fig5;
+  EXPECT_NE(fig5.find("\nset yrange [0:*]\n"), std::string::npos) << fig5;
+  EXPECT_NE(fig5.find(":4:($4 - $5 > 0 ? $4 - $5 : 0):($4 + $5)"), std::string::npos) << fig5;
+}
+
 TEST(PaperReport, WithoutGnuplotTheReportSaysSoAndDrawsNoPlots) {
   const NoGnuplot no_gnuplot;
   const fs::path out = kRoot.fresh("no_gnuplot");
