@@ -8,4 +8,4 @@ set ylabel 'collisions per test trial'
 set xrange [0:70]
 set yrange [0:*]
 names = 'satisficing softmax'
-plot for [i=1:2] 'section4_3_density.csv' using (strcol(1) eq '0.99' && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):6:($6 > $7 ? $6 - $7 : 0):($6 + $7) with yerrorlines lc i title word(names, i)
+plot for [i=1:2] 'section4_3_density.csv' using (strcol(1) eq '0.99' && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):6:($6 - $7 > 0 ? $6 - $7 : 0):($6 + $7) with yerrorlines lc i title word(names, i)

@@ -8,4 +8,4 @@ set ylabel 'convergence epoch (learning epochs)'
 set xrange [0:70]
 set yrange [0:*]
 names = 'satisficing softmax'
-plot for [i=1:2] 'section4_3_density.csv' using (strcol(1) eq '0.99' && $10 > 0 && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):8:($8 > $9 ? $8 - $9 : 0):($8 + $9) with yerrorlines lc i title word(names, i)
+plot for [i=1:2] 'section4_3_density.csv' using (strcol(1) eq '0.99' && $10 > 0 && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):8:($8 - $9 > 0 ? $8 - $9 : 0):($8 + $9) with yerrorlines lc i title word(names, i)
