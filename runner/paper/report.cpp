@@ -32,6 +32,36 @@ constexpr std::array<double, 3> kRc42 = {0.6, 0.9, 0.99};
 constexpr std::array<double, 2> kRc43 = {0.6, 0.99};
 constexpr std::array<int, 7> kDensities = {5, 15, 25, 35, 45, 55, 65};
 
+// Figure 4's collision axis is logarithmic from this floor: early test trials run until the goal and
+// collide thousands of times, which on a linear axis flattens the steady state's hundredths.
+constexpr double kFigure4Floor = 0.001;
+
+// Figures 5-8, one line per algorithm over the densities of section4_3_density.csv.
+struct DensityFigure {
+  const char* file;
+  const char* number;  // "Figure 6", as the title and the interval note name it
+  const char* rc;
+  int column;           // of the mean in section4_3_density.csv; its sd follows
+  bool converged_only;  // the convergence epoch: only where a world converged (column 10 > 0)
+  const char* title;    // after the number
+  const char* ylabel;
+  // 0: a linear axis from 0. Else a logarithmic axis from this value, for a figure whose means span
+  // orders of magnitude (Figure 6: softmax's safe-zone paths beside satisficing's hundred steps).
+  double log_floor;
+};
+constexpr const char* kPathLabel = "path length per test trial (steps)";
+constexpr std::array<DensityFigure, 4> kDensityFigures = {{
+    {"fig5_path_rc0.99", "Figure 5", "0.99", 4, false, "path length, rc = 0.99", kPathLabel, 0},
+    {"fig6_path_rc0.60", "Figure 6", "0.60", 4, false, "path length, rc = 0.60", kPathLabel, 10},
+    {"fig7_collisions_rc0.99", "Figure 7", "0.99", 6, false, "collisions, rc = 0.99", "collisions per test trial", 0},
+    {"fig8_convergence_rc0.99", "Figure 8", "0.99", 8, true, "convergence epoch, rc = 0.99 (worlds that converged)",
+     "convergence epoch (learning epochs)", 0}}};
+
+// A gnuplot expression that is `expr`, or `low` where expr is below it: where a figure's bars and bands stop.
+std::string at_least(const std::string& expr, const std::string& low) {
+  return "(" + expr + " > " + low + " ? " + expr + " : " + low + ")";
+}
+
 // The paper's Section 4.2 table (steady state), [metric][algorithm][rc].
 struct PaperRow {
   const char* algorithm;
@@ -197,11 +227,18 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
       md << " `a ± b` in the Section 4.3 table and the error bars of Figures 5–8 are the mean and one standard "
             "deviation across the "
          << worlds << " worlds of a density, as the paper's error bars.";
-    if (want("4.3")) md << " Bars stop at 0, as every quantity shown is non-negative.";
+    if (want("4.3")) {
+      md << " Bars stop at 0, as every quantity shown is non-negative";
+      for (const DensityFigure& f : kDensityFigures)
+        if (f.log_floor > 0)
+          md << "; " << f.number << "'s axis is logarithmic and its bars stop at " << shortest_number(f.log_floor);
+      md << ".";
+    }
     if (want("4.2"))
       md << " The band in Figure 4 is the 95 % t-interval of the mean across learners. Its collision axis is "
             "logarithmic, so that the early trials' thousands and the steady state's hundredths both show; a mean or "
-            "band end below 0.001 is drawn at 0.001.";
+            "band end below " << shortest_number(kFigure4Floor) << " is drawn at " << shortest_number(kFigure4Floor)
+         << ".";
     md << "\n\n";
   }
 
@@ -441,50 +478,32 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
     note = "\nNo PNG plots: gnuplot is not installed (`apt-get install gnuplot-nox`); the CSVs hold the data.\n";
   } else {
     bool ok = true;
-    // Lower ends are cut at 0 (Figures 5-8) or at the log axis's floor (Figure 4): a mean minus its spread
-    // below 0 is no value the quantity can take. Figure 4 is logarithmic because early test trials run until
-    // the goal and collide thousands of times, which on a linear axis flattens the steady state's hundredths.
-    if (want("4.2"))
+    // Lower ends are cut at 0, or at a logarithmic axis's floor: a mean minus its spread below 0 is no value the
+    // quantity can take.
+    if (want("4.2")) {
+      const std::string low = shortest_number(kFigure4Floor);
       ok &= plot(out, "fig4_collisions_rc0.99",
                  "set title \"Figure 4: collisions per test trial, corridor world, rc = 0.99\\nmean over " +
-                     std::to_string(k42) + " learners, band: 95 % t-interval; below 0.001 drawn at 0.001\"\n"
-                 "set xlabel 'learning epochs completed'\nset ylabel 'collisions per test trial (log scale)'\n"
-                 "set logscale y\nset yrange [0.001:*]\nset format y '%g'\n"
-                 "set style fill transparent solid 0.2 noborder\n"
-                 "above_floor(v) = v > 0.001 ? v : 0.001\n"
-                 "names = 'satisficing softmax greedy'\n"
-                 "at(i) = strcol(1) eq '0.99' && strcol(2) eq word(names, i)\n"
-                 "plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):"
-                 "(above_floor($5 - $6)):(above_floor($5 + $6)) with filledcurves lc i notitle, \\\n"
-                 "     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):(above_floor($5)) "
-                 "with lines lc i lw 2 title word(names, i)\n");
+                     std::to_string(k42) + " learners, band: 95 % t-interval; below " + low + " drawn at " + low +
+                     "\"\nset xlabel 'learning epochs completed'\nset ylabel 'collisions per test trial (log scale)'\n"
+                     "set logscale y\nset yrange [" + low + ":*]\nset format y '%g'\n"
+                     "set style fill transparent solid 0.2 noborder\n"
+                     "names = 'satisficing softmax greedy'\n"
+                     "at(i) = strcol(1) eq '0.99' && strcol(2) eq word(names, i)\n"
+                     "plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):" +
+                     at_least("$5 - $6", low) + ":" + at_least("$5 + $6", low) +
+                     " with filledcurves lc i notitle, \\\n"
+                     "     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):" + at_least("$5", low) +
+                     " with lines lc i lw 2 title word(names, i)\n");
+    }
     if (want("4.3")) {
-      struct Figure {
-        const char* file;
-        const char* rc;
-        int column;  // of the mean in section4_3_density.csv; its sd follows
-        bool converged_only;  // the convergence epoch: only where a world converged (column 10 > 0)
-        const char* title;
-        const char* ylabel;
-        // 0: a linear axis from 0. Else a logarithmic axis from this value, for a figure whose means span
-        // orders of magnitude (Figure 6: softmax's safe-zone paths beside satisficing's hundred steps).
-        double log_floor;
-      };
-      const char* path = "path length per test trial (steps)";
-      const Figure figs[] = {
-          {"fig5_path_rc0.99", "0.99", 4, false, "Figure 5: path length, rc = 0.99", path, 0},
-          {"fig6_path_rc0.60", "0.60", 4, false, "Figure 6: path length, rc = 0.60", path, 10},
-          {"fig7_collisions_rc0.99", "0.99", 6, false, "Figure 7: collisions, rc = 0.99", "collisions per test trial",
-           0},
-          {"fig8_convergence_rc0.99", "0.99", 8, true,
-           "Figure 8: convergence epoch, rc = 0.99 (worlds that converged)", "convergence epoch (learning epochs)", 0}};
-      for (const Figure& f : figs) {
+      for (const DensityFigure& f : kDensityFigures) {
         const std::string col = std::to_string(f.column), mean = "$" + col, sd = "$" + std::to_string(f.column + 1);
         const std::string shown = "strcol(1) eq '" + std::string(f.rc) + "'" + (f.converged_only ? " && $10 > 0" : "");
         const bool log_axis = f.log_floor > 0;
         const std::string low = log_axis ? shortest_number(f.log_floor) : "0";
         ok &= plot(out, f.file,
-                   std::string("set title \"") + f.title + "\\nmean over " + worlds +
+                   std::string("set title \"") + f.number + ": " + f.title + "\\nmean over " + worlds +
                        " worlds, bars: ± 1 sd across worlds" + (log_axis ? ", cut at " + low : "") + "\"\n" +
                        "set xlabel 'obstacles (of 256 cells)'\nset ylabel '" + f.ylabel +
                        (log_axis ? ", log scale" : "") + "'\nset xrange [0:70]\n" +
@@ -492,8 +511,8 @@ std::string write_paper_report(const PaperResults& results, const std::filesyste
                        ":*]\nnames = 'satisficing softmax'\n" +
                        // Each algorithm 0.6 obstacles off its density, so the two bars do not overlap.
                        "plot for [i=1:2] 'section4_3_density.csv' using (" + shown +
-                       " && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):" + col + ":(" + mean + " - " +
-                       sd + " > " + low + " ? " + mean + " - " + sd + " : " + low + "):(" + mean + " + " + sd +
+                       " && strcol(3) eq word(names, i) ? $2 + 1.2 * i - 1.8 : 1/0):" + col + ":" +
+                       at_least(mean + " - " + sd, low) + ":(" + mean + " + " + sd +
                        ") with yerrorlines lc i title word(names, i)\n");
       }
     }

@@ -275,10 +275,44 @@ TEST(PaperReport, Figure6IsLogarithmicFrom10AndFigure5LinearFrom0) {
   EXPECT_NE(fig6.find("\nset yrange [10:*]\n"), std::string::npos) << fig6;
   EXPECT_NE(fig6.find(":4:($4 - $5 > 10 ? $4 - $5 : 10):($4 + $5)"), std::string::npos) << fig6;
   EXPECT_NE(fig6.find("log scale'"), std::string::npos) << fig6;
+  EXPECT_NE(md.find("non-negative; Figure 6's axis is logarithmic and its bars stop at 10."), std::string::npos) << md;
   const std::string fig5 = read_file(out / "fig5_path_rc0.99.gp");
   EXPECT_EQ(fig5.find("logscale"), std::string::npos) << fig5;
   EXPECT_NE(fig5.find("\nset yrange [0:*]\n"), std::string::npos) << fig5;
   EXPECT_NE(fig5.find(":4:($4 - $5 > 0 ? $4 - $5 : 0):($4 + $5)"), std::string::npos) << fig5;
+}
+
+// Figure 4's collisions span early trials' thousands and the steady state's hundredths, so its
+// axis is logarithmic from 0.001, where its line and band stop; the interval note says so.
+TEST(PaperReport, Figure4IsLogarithmicFromAThousandth) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  PaperResults r;
+  r.scale.learners = 2;
+  r.scale.epochs = 100;
+  r.scale.sections = {"4.2"};
+  for (double rc : {0.6, 0.9, 0.99})
+    r.corridor[rc] = {corridor_result(Algorithm::Satisficing, 0.5, 0.1, 10), corridor_result(Algorithm::Softmax, 0.25, 0.1, 20),
+                      corridor_result(Algorithm::Greedy, 0.125, 0.1, 30)};
+  CurvePoint c;
+  c.epoch = 100;
+  c.collisions_mean = 2500;
+  c.collisions_ci95 = 100;
+  r.corridor[0.99][0].curve = {c};
+  c.epoch = 200;
+  c.collisions_mean = 0.03;
+  c.collisions_ci95 = 0.05;
+  r.corridor[0.99][0].curve.push_back(c);
+  const fs::path out = kRoot.fresh("figure4_axis");
+  const std::string md = write_paper_report(r, out);
+  EXPECT_EQ(md.find("Some plots failed"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out / "fig4_collisions_rc0.99.png"));
+  EXPECT_NE(md.find("a mean or band end below 0.001 is drawn at 0.001."), std::string::npos) << md;
+  const std::string fig4 = read_file(out / "fig4_collisions_rc0.99.gp");
+  EXPECT_NE(fig4.find("\nset logscale y\nset yrange [0.001:*]\n"), std::string::npos) << fig4;
+  EXPECT_NE(fig4.find(":($5 - $6 > 0.001 ? $5 - $6 : 0.001):($5 + $6 > 0.001 ? $5 + $6 : 0.001) with filledcurves"),
+            std::string::npos)
+      << fig4;
+  EXPECT_NE(fig4.find(":($5 > 0.001 ? $5 : 0.001) with lines"), std::string::npos) << fig4;
 }
 
 TEST(PaperReport, WithoutGnuplotTheReportSaysSoAndDrawsNoPlots) {
