@@ -9,8 +9,7 @@ set logscale y
 set yrange [0.001:*]
 set format y '%g'
 set style fill transparent solid 0.2 noborder
-above_floor(v) = v > 0.001 ? v : 0.001
 names = 'satisficing softmax greedy'
 at(i) = strcol(1) eq '0.99' && strcol(2) eq word(names, i)
-plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):(above_floor($5 - $6)):(above_floor($5 + $6)) with filledcurves lc i notitle, \
-     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):(above_floor($5)) with lines lc i lw 2 title word(names, i)
+plot for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):($5 - $6 > 0.001 ? $5 - $6 : 0.001):($5 + $6 > 0.001 ? $5 + $6 : 0.001) with filledcurves lc i notitle, \
+     for [i=1:3] 'section4_2_curves.csv' using (at(i) ? $3 : 1/0):($5 > 0.001 ? $5 : 0.001) with lines lc i lw 2 title word(names, i)
