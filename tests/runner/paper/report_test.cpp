@@ -117,11 +117,8 @@ TEST(PaperReport, Section44TableByHandAndOnlyTheSectionsAsked) {
   EXPECT_EQ(read_file(out / "report.md"), md);
 }
 
-// Section 4.2 with its controls: the reference policies' rows under each metric's learners,
-// rounded as the learners' (3 significant digits, integer digits kept), a policy that never
-// reaches the goal as "never", and their CSV rows without a paper value or convergence epoch.
-TEST(PaperReport, Section42ControlsSitUnderTheLearners) {
-  const NoGnuplot no_gnuplot;
+// Section 4.2's three learners at the three slip levels (2 learners, 100 epochs), no curves.
+PaperResults section_4_2() {
   PaperResults r;
   r.scale.learners = 2;
   r.scale.epochs = 100;
@@ -129,6 +126,15 @@ TEST(PaperReport, Section42ControlsSitUnderTheLearners) {
   for (double rc : {0.6, 0.9, 0.99})
     r.corridor[rc] = {corridor_result(Algorithm::Satisficing, 0.5, 0.1, 10), corridor_result(Algorithm::Softmax, 0.25, 0.1, 20),
                       corridor_result(Algorithm::Greedy, 0.125, 0.1, 30)};
+  return r;
+}
+
+// Section 4.2 with its controls: the reference policies' rows under each metric's learners,
+// rounded as the learners' (3 significant digits, integer digits kept), a policy that never
+// reaches the goal as "never", and their CSV rows without a paper value or convergence epoch.
+TEST(PaperReport, Section42ControlsSitUnderTheLearners) {
+  const NoGnuplot no_gnuplot;
+  PaperResults r = section_4_2();
   const double never = std::numeric_limits<double>::infinity();
   r.corridor_reference[0.6] = {{161742.17, 279.33}, {75.748, 2.7175}};
   r.corridor_reference[0.9] = {{34.719, 0.31790}, {35.102, 0.31611}};
@@ -286,13 +292,7 @@ TEST(PaperReport, Figure6IsLogarithmicFrom10AndFigure5LinearFrom0) {
 // axis is logarithmic from 0.001, where its line and band stop; the interval note says so.
 TEST(PaperReport, Figure4IsLogarithmicFromAThousandth) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
-  PaperResults r;
-  r.scale.learners = 2;
-  r.scale.epochs = 100;
-  r.scale.sections = {"4.2"};
-  for (double rc : {0.6, 0.9, 0.99})
-    r.corridor[rc] = {corridor_result(Algorithm::Satisficing, 0.5, 0.1, 10), corridor_result(Algorithm::Softmax, 0.25, 0.1, 20),
-                      corridor_result(Algorithm::Greedy, 0.125, 0.1, 30)};
+  PaperResults r = section_4_2();
   CurvePoint c;
   c.epoch = 100;
   c.collisions_mean = 2500;
