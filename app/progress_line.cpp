@@ -23,46 +23,6 @@ std::string format_duration(double s) {
   return buf;
 }
 
-LearnerEta::LearnerEta(std::size_t algorithms, std::size_t learners_per_algorithm)
-    : learners_(learners_per_algorithm), algorithms_(algorithms) {}
-
-void LearnerEta::observe(std::size_t algorithm, std::size_t done, double now) {
-  if (algorithm >= algorithms_.size()) return;
-  Measured& m = algorithms_[algorithm];
-  if (!m.seen) {
-    // It started when the one before was last seen (or now): its first learners' time counts.
-    const bool follows = algorithm > 0 && algorithms_[algorithm - 1].seen;
-    m = {true, follows ? 0 : done, done, follows ? algorithms_[algorithm - 1].time : now, now};
-  }
-  m.done = done;
-  m.time = now;
-  current_ = algorithm;
-}
-
-std::optional<double> LearnerEta::cost(std::size_t a) const {
-  const Measured& m = algorithms_[a];
-  if (!m.seen || m.done <= m.first_done) return std::nullopt;
-  return (m.time - m.first_time) / static_cast<double>(m.done - m.first_done);
-}
-
-std::optional<double> LearnerEta::eta() const {
-  double sum = 0;
-  int known = 0;
-  for (std::size_t a = 0; a < algorithms_.size(); ++a)
-    if (const auto c = cost(a)) {
-      sum += *c;
-      ++known;
-    }
-  if (known == 0) return std::nullopt;
-  const double mean = sum / known;
-  double left = 0;
-  for (std::size_t a = current_; a < algorithms_.size(); ++a) {
-    const std::size_t done = a == current_ ? algorithms_[a].done : 0;
-    left += static_cast<double>(learners_ - std::min(done, learners_)) * cost(a).value_or(mean);
-  }
-  return left;
-}
-
 ProgressLine::ProgressLine(ProgressMode mode, bool terminal, Clock clock, std::function<void(const std::string&)> sink)
     : enabled_(mode == ProgressMode::Always || (mode == ProgressMode::Auto && terminal)),
       terminal_(terminal),

@@ -10,7 +10,6 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace satsim::app {
 
@@ -22,30 +21,6 @@ ProgressMode progress_mode(const std::string& text, bool quiet);
 inline constexpr double kLogIntervalS = 10.0;
 
 using Clock = std::function<double()>;  // monotonic seconds
-
-// The ETA of a run's learners, weighted by what each algorithm has cost so far:
-// algorithms train one after another, and softmax's learners may take five times what
-// greedy's do. An algorithm's cost is the wall time per learner finished while it ran;
-// one not measured yet is taken to cost the mean of those measured.
-class LearnerEta {
- public:
-  explicit LearnerEta(std::size_t algorithms, std::size_t learners_per_algorithm);
-  // Algorithm `algorithm` is running and has `done` learners finished, at time `now`.
-  void observe(std::size_t algorithm, std::size_t done, double now);
-  // Seconds left; nullopt until some learner has finished under observation.
-  std::optional<double> eta() const;
-
- private:
-  struct Measured {
-    bool seen = false;
-    std::size_t first_done = 0, done = 0;  // first_done: finished before it was first seen (a resumed run)
-    double first_time = 0, time = 0;
-  };
-  std::optional<double> cost(std::size_t algorithm) const;
-  std::size_t learners_;
-  std::size_t current_ = 0;
-  std::vector<Measured> algorithms_;
-};
 
 class ProgressLine {
  public:

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -41,24 +40,11 @@ std::vector<config::Override> parse_overrides(const std::vector<std::string>& te
   return out;
 }
 
-// A run's progress on stderr (app/progress_line.h). Units trained in groups one after
-// another (a gridworld run's algorithms) get an ETA weighted by each group's measured cost.
-std::function<void(std::size_t, std::size_t)> run_progress(ProgressMode mode, const runner::RunProgressUnit& unit) {
+// A run's progress on stderr (app/progress_line.h), with the mode's ETA where it has one.
+std::function<void(const runner::RunProgress&)> run_progress(ProgressMode mode, const std::string& noun) {
   auto line = std::make_shared<ProgressLine>(ProgressLine::on_stderr(mode));
   if (!line->enabled()) return {};
-  if (unit.groups == 0)
-    return [line, noun = unit.noun](std::size_t done, std::size_t total) { line->show(done, total, noun); };
-  auto eta = std::make_shared<std::optional<LearnerEta>>();
-  const auto origin = std::chrono::steady_clock::now();
-  return [line, eta, groups = unit.groups, noun = unit.noun, origin](std::size_t done, std::size_t total) {
-    const std::size_t per = total / groups;
-    if (!*eta) eta->emplace(groups, per);
-    // Groups train one after another: done = g * per + (g's finished units); a finished
-    // group is reported as itself (per of per), not as the next one at 0.
-    const std::size_t g = done == 0 || per == 0 ? 0 : (done - 1) / per;
-    (*eta)->observe(g, done - g * per, std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count());
-    line->show(done, total, noun, (*eta)->eta());
-  };
+  return [line, noun](const runner::RunProgress& p) { line->show(p.done, p.total, noun, p.eta_s); };
 }
 
 // A run that cannot continue: its checkpoint goes, and so does the folder if this run
@@ -130,7 +116,7 @@ int run_command(const RunOptions& options) {
     request.out_dir = out_dir;
     request.origin = origin;
     request.resume = resume ? &*resume : nullptr;
-    request.progress = run_progress(progress_mode(options.progress, options.quiet), runner::run_progress_unit(loaded.spec));
+    request.progress = run_progress(progress_mode(options.progress, options.quiet), runner::run_progress_noun(loaded.spec));
     std::fputs(runner::run_scenario(loaded.spec, request).c_str(), stdout);
     std::printf("wrote %s\n", out_dir.string().c_str());
   } catch (const StopRequested& stop) {

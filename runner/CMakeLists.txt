@@ -29,7 +29,7 @@ satsim_runner_library(output output/output_set.cpp output/run_folder.cpp)
 target_link_libraries(satsim_runner_output PUBLIC satsim_runner_checkpoint)
 
 # Gridworld experiments (Section 4): learners on the pool, test trials, checkpoints, outputs, pictures.
-satsim_runner_library(gridworld gridworld/experiment.cpp gridworld/checkpoint.cpp gridworld/learner_board.cpp
+satsim_runner_library(gridworld gridworld/experiment.cpp gridworld/checkpoint.cpp gridworld/learner_board.cpp gridworld/learner_eta.cpp
   gridworld/replay.cpp gridworld/outputs.cpp gridworld/run.cpp gridworld/pictures.cpp gridworld/figures.cpp gridworld/report.cpp)
 target_link_libraries(satsim_runner_gridworld PUBLIC satsim_runner_stats satsim_runner_pool satsim_runner_checkpoint
   satsim_runner_output satsim_config satsim_learner satsim_gridworld satsim_render)
@@ -42,7 +42,7 @@ target_link_libraries(satsim_runner_following PUBLIC satsim_runner_stats satsim_
 
 # Sweeps: sweep files, expansion and plan, resumable execution of either mode, merge and
 # report, cluster scripts (docs/SWEEPS.md).
-satsim_runner_library(sweep sweep/file.cpp sweep/plan.cpp sweep/runs.cpp sweep/gridworld_results.cpp sweep/jobs.cpp sweep/eta.cpp sweep/emit.cpp
+satsim_runner_library(sweep sweep/file.cpp sweep/plan.cpp sweep/runs.cpp sweep/gridworld_results.cpp sweep/jobs.cpp sweep/emit.cpp
   sweep/figures.cpp sweep/results.cpp sweep/merge_hint.cpp sweep/gridworld_runs.cpp sweep/gridworld_merge.cpp
   sweep/following_runs.cpp sweep/following_merge.cpp)
 target_link_libraries(satsim_runner_sweep PUBLIC satsim_runner_gridworld satsim_runner_following satsim_runner_stats

@@ -22,9 +22,8 @@ std::string run_scenario(const config::ScenarioSpec& spec, const RunRequest& req
   return run_following_scenario(std::get<config::FollowingScenario>(spec), request);
 }
 
-RunProgressUnit run_progress_unit(const config::ScenarioSpec& spec) {
-  if (const auto* grid = std::get_if<config::GridScenario>(&spec)) return gridworld_progress_unit(*grid);
-  return following_progress_unit();
+const char* run_progress_noun(const config::ScenarioSpec& spec) {
+  return std::holds_alternative<config::GridScenario>(spec) ? "learners" : "subjects tested";
 }
 
 const char* mode_name(const config::ScenarioSpec& spec) {

@@ -22,8 +22,9 @@ namespace satsim::runner {
 // resume), replaces request.out_dir with every output, and returns the lines to print.
 std::string run_scenario(const config::ScenarioSpec& spec, const RunRequest& request);
 
-// What `satsim run` shows the progress of (RunProgressUnit, runner/output/run_request.h).
-RunProgressUnit run_progress_unit(const config::ScenarioSpec& spec);
+// What `satsim run`'s progress counts (RunProgress, runner/output/run_request.h):
+// "learners" or "subjects tested".
+const char* run_progress_noun(const config::ScenarioSpec& spec);
 
 // The mode a checkpoint of the scenario records: "gridworld" or "car_following".
 const char* mode_name(const config::ScenarioSpec& spec);

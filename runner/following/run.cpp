@@ -59,6 +59,4 @@ std::string describe_following_checkpoint_file(const config::FollowingScenario& 
   return describe_following_checkpoint(decode_following_checkpoint(file.payload, path, s, out_dir), s);
 }
 
-RunProgressUnit following_progress_unit() { return {"subjects tested", 0}; }
-
 }  // namespace satsim::runner

@@ -18,6 +18,4 @@ std::string run_following_scenario(const config::FollowingScenario& s, const Run
 std::string describe_following_checkpoint_file(const config::FollowingScenario& s, const CheckpointFile& file,
                                                const std::string& path, const std::filesystem::path& out_dir);
 
-RunProgressUnit following_progress_unit();
-
 }  // namespace satsim::runner

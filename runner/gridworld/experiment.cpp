@@ -53,7 +53,7 @@ bool train_and_test(Learner& agent, const grid::GridWorld& world, const config::
   std::uint64_t set_sum = p.set_sum, set_steps = p.set_steps;
 
   for (int epoch = p.epochs_done; epoch < x.epochs; ++epoch) {
-    const bool stop = gate.stop_here([&] {
+    const bool stop = gate.stop_here(t.env_steps, [&] {
       return LearnerProgress{epoch, learn_rng.state(), test_rng.state(), set_sum, set_steps, t, agent.tables()};
     });
     if (stop) return false;
@@ -180,7 +180,7 @@ Steady analyse(const std::vector<CurvePoint>& curve, const config::GridScenario&
 // the workers joined before the error goes on.
 void train_learners(std::vector<LearnerSlot>& slots, int threads, const Borrowing& borrow,
                     const std::function<void(std::size_t, EpochGate&, LearnerBoard&)>& job,
-                    const std::function<void(std::size_t)>& progress,
+                    const std::function<void(const LearnerBoard&)>& progress,
                     const std::function<void(LearnerBoard&)>& checkpoint, double checkpoint_every_s) {
   LearnerBoard board(slots);
   std::vector<std::size_t> todo;
@@ -192,7 +192,7 @@ void train_learners(std::vector<LearnerSlot>& slots, int threads, const Borrowin
   auto last_checkpoint = std::chrono::steady_clock::now();
   loop.supervise = [&](std::size_t) {
     try {
-      if (progress) progress(board.finished());
+      if (progress) progress(board);
       // Also once the last learner has finished, when due: the end of an algorithm is saved.
       const auto now = std::chrono::steady_clock::now();
       if (checkpoint && checkpoint_every_s > 0 && !stop_requested() &&
@@ -295,8 +295,9 @@ std::vector<AlgorithmResult> run_grid_experiment(const config::GridScenario& s, 
       else
         board.leave(i);
     };
-    auto progress = [&](std::size_t done) {
-      if (options.progress) options.progress(ai * total + done, s.algorithms.size() * total);
+    auto progress = [&](const LearnerBoard& board) {
+      if (options.eta != nullptr) options.eta->report(options.eta_run, ai, board.counts(), LearnerEta::now_s());
+      if (options.progress) options.progress(ai * total + board.finished(), s.algorithms.size() * total);
     };
     auto checkpoint = [&](LearnerBoard& board) {
       std::string payload;

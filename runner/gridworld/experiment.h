@@ -77,6 +77,7 @@ struct AlgorithmResult {
 };
 
 struct GridCheckpoint;  // runner/gridworld/checkpoint.h
+class LearnerEta;       // runner/gridworld/learner_eta.h
 
 struct ExperimentOptions {
   int threads = 1;
@@ -85,6 +86,9 @@ struct ExperimentOptions {
   Borrowing borrow;
   // Called from the coordinating thread with (learners finished, learners in all).
   std::function<void(std::size_t, std::size_t)> progress;
+  // Told the learners' steps before each progress call, as run `eta_run` of it; none by default.
+  LearnerEta* eta = nullptr;
+  std::size_t eta_run = 0;
   // Checkpoints (runner/gridworld/checkpoint.h) into checkpoint_out/checkpoint/ at most every
   // checkpoint_every_s wall seconds (0: only on a stop); empty: none.
   std::filesystem::path checkpoint_out;

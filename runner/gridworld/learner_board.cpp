@@ -1,10 +1,20 @@
 #include "runner/gridworld/learner_board.h"
 
+#include <algorithm>
+
 namespace satsim::runner {
 
 LearnerBoard::LearnerBoard(std::vector<LearnerSlot>& slots)
-    : slots_(slots), posted_(slots.size(), 0), running_(slots.size(), 0) {
-  for (const auto& slot : slots) finished_ += slot.status == LearnerSlot::Status::Finished ? 1 : 0;
+    : slots_(slots),
+      posted_(slots.size(), 0),
+      steps_(std::make_unique<std::atomic<std::uint64_t>[]>(slots.size())),
+      steps_at_start_(slots.size(), 0),
+      running_(slots.size(), 0) {
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    finished_ += slots[i].status == LearnerSlot::Status::Finished ? 1 : 0;
+    if (slots[i].status != LearnerSlot::Status::NotStarted) steps_at_start_[i] = slots[i].progress.trace.env_steps;
+    steps_[i].store(steps_at_start_[i], std::memory_order_relaxed);
+  }
 }
 
 std::uint32_t LearnerBoard::start(std::size_t i) {
@@ -30,6 +40,7 @@ void LearnerBoard::finish(std::size_t i, LearnerProgress progress) {
   {
     std::lock_guard lock(mutex_);
     slots_[i].status = LearnerSlot::Status::Finished;
+    publish(i, progress.trace.env_steps);
     slots_[i].progress = std::move(progress);
     running_[i] = 0;
     ++finished_;
@@ -59,6 +70,20 @@ void LearnerBoard::abandon() {
 std::size_t LearnerBoard::finished() const {
   std::lock_guard lock(mutex_);
   return finished_;
+}
+
+LearnerCounts LearnerBoard::counts() const {
+  LearnerCounts c;
+  {
+    std::lock_guard lock(mutex_);
+    c.finished = finished_;
+  }
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const std::uint64_t steps = steps_[i].load(std::memory_order_relaxed);
+    c.steps += steps;
+    c.steps_taken += steps - std::min(steps, steps_at_start_[i]);
+  }
+  return c;
 }
 
 }  // namespace satsim::runner

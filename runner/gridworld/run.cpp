@@ -5,6 +5,7 @@
 #include "runner/gridworld/checkpoint.h"
 #include "runner/gridworld/converged_to.h"
 #include "runner/gridworld/experiment.h"
+#include "runner/gridworld/learner_eta.h"
 #include "runner/gridworld/outputs.h"
 #include "runner/gridworld/pictures.h"
 #include "runner/output/run_folder.h"
@@ -13,6 +14,13 @@ namespace satsim::runner {
 
 std::string run_gridworld_scenario(const config::GridScenario& grid, const RunRequest& request) {
   ExperimentOptions eo = run_options<ExperimentOptions>(request, grid.checkpoint_every_s);
+  const std::size_t learners = grid_checkpoint_shape(grid).learners;  // worlds x learners, per algorithm
+  LearnerEta eta({{grid.algorithms, learners}}, request.threads);
+  if (request.progress) {
+    eta.start(0, LearnerEta::now_s(), request.threads);
+    eo.eta = &eta;
+    eo.progress = [&](std::size_t done, std::size_t total) { request.progress({done, total, eta.eta_s()}); };
+  }
   GridCheckpoint state;
   if (request.resume != nullptr) {
     state = decode_grid_checkpoint(request.resume->payload, checkpoint_state_path(request.out_dir).string(),
@@ -42,10 +50,6 @@ std::string describe_gridworld_checkpoint(const config::GridScenario& grid, cons
   const auto n = count_learners(decode_grid_checkpoint(file.payload, path, shape));
   return std::to_string(n.finished) + " of " + std::to_string(shape.learners * grid.algorithms.size()) +
          " learners finished, " + std::to_string(n.in_progress) + " saved mid-way; no output written yet";
-}
-
-RunProgressUnit gridworld_progress_unit(const config::GridScenario& grid) {
-  return {"learners", grid.algorithms.size()};
 }
 
 }  // namespace satsim::runner

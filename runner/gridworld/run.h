@@ -18,6 +18,4 @@ std::string run_gridworld_scenario(const config::GridScenario& grid, const RunRe
 std::string describe_gridworld_checkpoint(const config::GridScenario& grid, const CheckpointFile& file,
                                           const std::string& path);
 
-RunProgressUnit gridworld_progress_unit(const config::GridScenario& grid);
-
 }  // namespace satsim::runner

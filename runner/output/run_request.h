@@ -6,20 +6,27 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "runner/checkpoint/file.h"
 
 namespace satsim::runner {
 
+// Where a run stands: units finished and in all (learners of a gridworld run, subjects
+// tested of a car-following one: run_progress_noun), and the seconds left when the mode
+// estimates them (a gridworld run: runner/gridworld/learner_eta.h).
+struct RunProgress {
+  std::size_t done = 0, total = 0;
+  std::optional<double> eta_s;
+};
+
 struct RunRequest {
   int threads = 1;                // does not change the outputs
   std::filesystem::path out_dir;  // checkpoints go here while the run goes, the outputs at its end
   std::string origin;             // the scenario file the outputs record (runner/output/run_folder.h)
   const CheckpointFile* resume = nullptr;  // the checkpoint to continue from, or none
-  // Called from the calling thread with the units finished and in all (learners of a
-  // gridworld run, subjects tested of a car-following one: run_progress_unit).
-  std::function<void(std::size_t done, std::size_t total)> progress;
+  std::function<void(const RunProgress&)> progress;  // called from the calling thread
 };
 
 // `Options` (a mode's ExperimentOptions or FollowingOptions) with the request's threads,
@@ -28,18 +35,11 @@ template <class Options>
 Options run_options(const RunRequest& request, double checkpoint_every_s) {
   Options o;
   o.threads = request.threads;
-  o.progress = request.progress;
+  if (request.progress)
+    o.progress = [progress = request.progress](std::size_t done, std::size_t total) { progress({done, total, {}}); };
   o.checkpoint_out = request.out_dir;
   o.checkpoint_every_s = checkpoint_every_s;
   return o;
 }
-
-// What a run's progress counts, for the line that shows it: the noun ("learners",
-// "subjects tested") and, for a run whose units come in groups trained one after another
-// (a gridworld run's algorithms), how many groups there are (0: not grouped).
-struct RunProgressUnit {
-  std::string noun;
-  std::size_t groups = 0;
-};
 
 }  // namespace satsim::runner

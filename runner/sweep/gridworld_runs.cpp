@@ -7,10 +7,10 @@
 
 #include "config/scenario.h"
 #include "runner/gridworld/checkpoint.h"
+#include "runner/gridworld/learner_eta.h"
 #include "runner/gridworld/outputs.h"
 #include "runner/gridworld/result_columns.h"
 #include "runner/output/run_folder.h"
-#include "runner/sweep/eta.h"
 #include "runner/sweep/gridworld_results.h"
 #include "runner/sweep/jobs.h"
 
@@ -64,14 +64,13 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
   // counts, so that a reader of both never mistakes one for the other.
   std::atomic<std::size_t> learners_made{0}, learners_resumed{0};
   std::size_t learners_total = 0;
-  std::vector<SweepEta::Run> eta_runs;
+  std::vector<LearnerEta::Run> eta_runs;
   for (const Pending& p : pending) {
     const auto& scenario = (*p.part->scenarios)[p.run.index];
     learners_total += learners_of(scenario);
     eta_runs.push_back({scenario.algorithms, learners_of(scenario) / std::max<std::size_t>(1, scenario.algorithms.size())});
   }
-  SweepEta eta(std::move(eta_runs), options.threads);
-  const auto seconds = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  LearnerEta eta(std::move(eta_runs), options.threads);
   std::function<void(const SweepProgress&)> progress;
   if (options.progress)
     progress = [&](const SweepProgress& runs) {
@@ -107,13 +106,14 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
           steps_before = n.env_steps;
           learners_resumed.fetch_add(counted);
         }
-        eta.start(k, seconds(), threads, counted);
+        eta.start(k, LearnerEta::now_s(), threads);
+        eo.eta = &eta;  // told every learner's steps before each progress call
+        eo.eta_run = k;
         eo.progress = [&](std::size_t done, std::size_t) {
           if (done > counted) {  // a resumed run's first reports are its checkpoint's learners
             learners_made.fetch_add(done - counted);
             counted = done;
           }
-          eta.report(k, done, seconds());
         };
         const auto results = run_grid_experiment(scenario, eo);
         learners_made.fetch_add(learners_of(scenario) - counted);

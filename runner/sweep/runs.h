@@ -30,8 +30,8 @@ struct SweepProgress {
   // Of learners_done: those a resumed run had finished before this call (its checkpoint's),
   // so that a rate counts only what this call did.
   std::size_t learners_resumed = 0;
-  // Gridworld sweeps: seconds left, weighted by each algorithm's measured cost per learner
-  // (runner/sweep/eta.h); empty until a learner has been measured, or for car-following.
+  // Gridworld sweeps: seconds left, from the learners' steps (runner/gridworld/learner_eta.h);
+  // empty until a learner has finished, or for car-following.
   std::optional<double> eta_s = std::nullopt;
 };
 

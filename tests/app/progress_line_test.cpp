@@ -80,29 +80,6 @@ TEST(ProgressLine, LearnersCarriedFromACheckpointAreCountedButNotInTheRate) {
             "\r  950/1000 learners   95.0%  12 learners/min  elapsed 10s  eta 4.2min   ");
 }
 
-TEST(LearnerEta, WeightsTheLearnersLeftByEachAlgorithmsMeasuredCost) {
-  // 3 algorithms of 4 learners. The first costs 1 s per learner, the second 5 s.
-  LearnerEta eta(3, 4);
-  eta.observe(0, 0, 0.0);
-  EXPECT_EQ(eta.eta(), std::nullopt);
-  eta.observe(0, 2, 2.0);
-  EXPECT_DOUBLE_EQ(*eta.eta(), 2 * 1.0 + 4 * 1.0 + 4 * 1.0);  // unmeasured algorithms: the mean, 1 s
-  eta.observe(0, 4, 4.0);
-  eta.observe(1, 1, 9.0);  // started when the first ended, at 4 s: 5 s for its first learner
-  EXPECT_DOUBLE_EQ(*eta.eta(), 3 * 5.0 + 4 * 3.0);  // the third: the mean of 1 and 5
-  eta.observe(1, 4, 24.0);
-  eta.observe(2, 0, 24.0);
-  EXPECT_DOUBLE_EQ(*eta.eta(), 4 * 3.0);
-}
-
-TEST(LearnerEta, AResumedRunCountsOnlyLearnersFinishedWhileWatched) {
-  LearnerEta eta(1, 10);
-  eta.observe(0, 6, 100.0);  // 6 learners came from the checkpoint
-  EXPECT_EQ(eta.eta(), std::nullopt);
-  eta.observe(0, 8, 104.0);
-  EXPECT_DOUBLE_EQ(*eta.eta(), 2 * 2.0);
-}
-
 TEST(FormatDuration, SecondsMinutesHours) {
   EXPECT_EQ(format_duration(42), "42s");
   EXPECT_EQ(format_duration(210), "3.5min");

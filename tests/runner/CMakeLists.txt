@@ -1,4 +1,4 @@
-satsim_add_test(runner_test SOURCES stats/statistics_test.cpp gridworld/experiment_test.cpp gridworld/learner_board_test.cpp LIBS satsim_runner)
+satsim_add_test(runner_test SOURCES stats/statistics_test.cpp gridworld/experiment_test.cpp gridworld/learner_board_test.cpp gridworld/learner_eta_test.cpp LIBS satsim_runner)
 # Car-following mode: Wilcoxon test, a short run end to end, training.
 target_sources(runner_test PRIVATE stats/wilcoxon_test.cpp following/experiment_test.cpp
                following/training_test.cpp)
@@ -24,8 +24,8 @@ target_sources(sweep_test PRIVATE paper/sweeps_test.cpp sweep/results_test.cpp s
 target_sources(sweep_test PRIVATE output/run_folder_test.cpp)
 # The merge command a sharded sweep prints (runner/sweep/merge_hint.h).
 target_sources(sweep_test PRIVATE sweep/merge_hint_test.cpp)
-# Sweep runs on the worker pool: each run's share of the threads, lending to the last runs, progress; the sweep ETA.
-target_sources(sweep_test PRIVATE sweep/jobs_test.cpp sweep/eta_test.cpp)
+# Sweep runs on the worker pool: each run's share of the threads, lending to the last runs, progress.
+target_sources(sweep_test PRIVATE sweep/jobs_test.cpp)
 # Which runs of a shard are left to run (runner/sweep/runs.h), for either mode.
 target_sources(sweep_test PRIVATE sweep/runs_test.cpp)
 # By hand: the gridworld sweep's merge (runner/sweep/gridworld_merge.h), the bench paper report (runner/paper/report.h).

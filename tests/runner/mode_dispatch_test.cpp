@@ -15,22 +15,18 @@ config::ScenarioSpec load(const std::string& text) {
   return config::load_scenario_text(text, "s.toml", kScenarios / "gridworld").spec;
 }
 
-TEST(ModeDispatch, GridworldProgressCountsLearnersInOneGroupAnAlgorithm) {
+TEST(ModeDispatch, GridworldProgressCountsLearners) {
   const auto spec = load("mode = \"gridworld\"\n[world]\nmap = \"../maps/figure1.txt\"\n"
                          "[learner]\nalgorithms = [\"satisficing\", \"softmax\", \"greedy\"]\n");
   EXPECT_STREQ(mode_name(spec), "gridworld");
-  const RunProgressUnit u = run_progress_unit(spec);
-  EXPECT_EQ(u.noun, "learners");
-  EXPECT_EQ(u.groups, 3u);
+  EXPECT_STREQ(run_progress_noun(spec), "learners");
   EXPECT_EQ(run_inputs("s.toml", spec), std::vector<std::filesystem::path>{"s.toml"});
 }
 
 TEST(ModeDispatch, CarFollowingProgressCountsSubjectsAndItsPolicyIsAnInput) {
   const auto spec = load("mode = \"car_following\"\n[phases]\nrun = \"test\"\npolicy = \"../following/policies/never.tables\"\n");
   EXPECT_STREQ(mode_name(spec), "car_following");
-  const RunProgressUnit u = run_progress_unit(spec);
-  EXPECT_EQ(u.noun, "subjects tested");
-  EXPECT_EQ(u.groups, 0u);
+  EXPECT_STREQ(run_progress_noun(spec), "subjects tested");
   const auto inputs = run_inputs("s.toml", spec);
   ASSERT_EQ(inputs.size(), 2u);
   EXPECT_EQ(inputs[1].filename(), "never.tables");

@@ -31,7 +31,7 @@ TEST(LearnerBoard, CountsTheLearnersFinishedBeforeAResume) {
 TEST(EpochGate, WithoutABoardNeverStopsNorAsksForProgress) {
   EpochGate gate;
   int asked = 0;
-  for (int epoch = 0; epoch < 3; ++epoch) EXPECT_FALSE(gate.stop_here([&] { return ++asked, at_epoch(epoch); }));
+  for (int epoch = 0; epoch < 3; ++epoch) EXPECT_FALSE(gate.stop_here(0, [&] { return ++asked, at_epoch(epoch); }));
   EXPECT_EQ(asked, 0);
 }
 
@@ -40,7 +40,7 @@ TEST(EpochGate, PostsNothingUntilTheCoordinatorAsks) {
   LearnerBoard board(slots);
   EpochGate gate(board, 0);
   int asked = 0;
-  EXPECT_FALSE(gate.stop_here([&] { return ++asked, at_epoch(1); }));
+  EXPECT_FALSE(gate.stop_here(0, [&] { return ++asked, at_epoch(1); }));
   EXPECT_EQ(asked, 0);
   EXPECT_EQ(slots[0].status, LearnerSlot::Status::NotStarted);  // the slot as it was
 }
@@ -55,7 +55,7 @@ TEST(LearnerBoard, ASnapshotWaitsForEveryRunningLearnersPost) {
     EpochGate gate(board, 0);
     while (!done.load()) {
       const int e = epoch.fetch_add(1) + 1;
-      (void)gate.stop_here([&] { return at_epoch(e); });
+      (void)gate.stop_here(0, [&] { return at_epoch(e); });
     }
     board.finish(0, at_epoch(1000000));
   });
@@ -85,11 +85,46 @@ TEST(LearnerBoard, AbandonStopsARunningLearnerAfterItPostsAndTakesNoNewOne) {
   EXPECT_FALSE(board.abandoned());
   board.abandon();
   EXPECT_TRUE(board.abandoned());
-  EXPECT_TRUE(gate.stop_here([] { return at_epoch(7); }));  // stops at its next boundary...
+  EXPECT_TRUE(gate.stop_here(0, [] { return at_epoch(7); }));  // stops at its next boundary...
   EXPECT_EQ(slots[0].status, LearnerSlot::Status::InProgress);  // ... having posted where it was
   EXPECT_EQ(slots[0].progress.epochs_done, 7);
   board.leave(0);
   EXPECT_EQ(board.finished(), 0u);
+}
+
+LearnerProgress with_steps(std::uint64_t env_steps) {
+  LearnerProgress p;
+  p.trace.env_steps = env_steps;
+  return p;
+}
+
+TEST(LearnerBoard, CountsStepsForTheEtaResumedOnesWholeAndThisProcesssAlone) {
+  // Resumed: learner 0 finished at 1000 steps, learner 1 saved mid-way at 300; 2 and 3 not started.
+  std::vector<LearnerSlot> slots(4);
+  slots[0] = {LearnerSlot::Status::Finished, with_steps(1000)};
+  slots[1] = {LearnerSlot::Status::InProgress, with_steps(300)};
+  LearnerBoard board(slots);
+  LearnerCounts c = board.counts();
+  EXPECT_EQ(c.finished, 1u);
+  EXPECT_EQ(c.steps, 1300u);      // the checkpoint's, finished or not
+  EXPECT_EQ(c.steps_taken, 0u);   // nothing taken by this process yet
+
+  // Learner 1 goes on; its gate publishes once it is kPublishSteps past what it published (0).
+  EpochGate gate1(board, 1);
+  EXPECT_FALSE(gate1.stop_here(kPublishSteps - 1, [] { return at_epoch(1); }));
+  EXPECT_EQ(board.counts().steps_taken, 0u) << "not published below kPublishSteps";
+  EXPECT_FALSE(gate1.stop_here(kPublishSteps + 300, [] { return at_epoch(2); }));
+  c = board.counts();
+  EXPECT_EQ(c.steps, 1000 + kPublishSteps + 300);
+  EXPECT_EQ(c.steps_taken, kPublishSteps);  // its steps less the 300 it was resumed with
+
+  // Learner 2 starts and finishes at 500 steps: finishing publishes its whole count.
+  EpochGate gate2(board, 2);
+  board.finish(2, with_steps(500));
+  c = board.counts();
+  EXPECT_EQ(c.finished, 2u);
+  EXPECT_EQ(c.steps, 1500 + kPublishSteps + 300);
+  EXPECT_EQ(c.steps_taken, kPublishSteps + 500);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <regex>
 #include <set>
 #include <string>
@@ -59,7 +60,11 @@ TEST(GridworldRun, WritesEveryOutputAndItsOriginAndReportsProgressToTheEnd) {
   request.out_dir = out;
   request.origin = "/scenarios/tiny.toml";
   std::vector<std::pair<std::size_t, std::size_t>> calls;
-  request.progress = [&](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
+  std::optional<double> last_eta_s;
+  request.progress = [&](const RunProgress& p) {
+    calls.emplace_back(p.done, p.total);
+    last_eta_s = p.eta_s;
+  };
   const std::string text = run_gridworld_scenario(tiny(), request);
   // A finished run leaves no checkpoint behind, and records where it came from.
   EXPECT_EQ(entries(out), (std::set<std::string>{".satsim-run", "curve.csv", "report.md", "scenario.toml",
@@ -69,6 +74,9 @@ TEST(GridworldRun, WritesEveryOutputAndItsOriginAndReportsProgressToTheEnd) {
   ASSERT_FALSE(calls.empty());
   EXPECT_EQ(calls.back(), (std::pair<std::size_t, std::size_t>{4, 4}));
   for (const auto& [done, total] : calls) EXPECT_EQ(total, 4u);
+  // The run's ETA (runner/gridworld/learner_eta.h) comes with it: nothing left at the end.
+  ASSERT_TRUE(last_eta_s.has_value());
+  EXPECT_EQ(*last_eta_s, 0.0);
   // A line an algorithm, in the scenario's order, with the numbers of summary.json.
   const auto j = nlohmann::json::parse(read_file(out / "summary.json"));
   const std::regex line(R"((\S+) +steady path ([0-9.]+)  collisions ([0-9.]+)  .*\(reached [0-9.]+\)  \([0-9.]+ s\)\n)");

@@ -16,7 +16,10 @@ RunRequest request(std::vector<std::pair<std::size_t, std::size_t>>& calls) {
   r.threads = 3;
   r.out_dir = "/tmp/some/run";
   r.origin = "/scenarios/x.toml";
-  r.progress = [&calls](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
+  r.progress = [&calls](const RunProgress& p) {
+    EXPECT_FALSE(p.eta_s.has_value());  // run_options gives no ETA: a mode that estimates one sets its own
+    calls.emplace_back(p.done, p.total);
+  };
   return r;
 }
 
