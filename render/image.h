@@ -28,7 +28,4 @@ struct Image {
   void set(int x, int y, Rgba8 c);
 };
 
-// Area-averaged resize (integer arithmetic, so deterministic).
-Image resize_area(const Image& src, int width_px, int height_px);
-
 }  // namespace satsim::render

@@ -5,7 +5,6 @@
 #include <system_error>
 #include <variant>
 
-#include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/input_error.h"
 
@@ -64,10 +63,6 @@ std::string format_step_csv(std::span<const StepRecord> records) {
   return out;
 }
 
-void write_step_csv(const std::filesystem::path& path, std::span<const StepRecord> records) {
-  write_file_atomic(path, format_step_csv(records));
-}
-
 std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string& file) {
   std::vector<StepRecord> records;
   CsvReader reader(text, file);
@@ -111,10 +106,6 @@ std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string&
     records.push_back(r);
   }
   return records;
-}
-
-std::vector<StepRecord> read_step_csv(const std::filesystem::path& path) {
-  return parse_step_csv(read_file(path), path.string());
 }
 
 }  // namespace satsim::car

@@ -4,7 +4,6 @@
 // so the bytes of a log depend only on the values; reading a log back and writing it
 // again reproduces the bytes exactly. (Replay starts from the simulation, not the log.)
 
-#include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
@@ -21,12 +20,10 @@ std::string step_csv_header();
 void append_step_csv_row(const StepRecord& r, std::string& out);
 
 std::string format_step_csv(std::span<const StepRecord> records);
-void write_step_csv(const std::filesystem::path& path, std::span<const StepRecord> records);
 
 // Parses a log (CSV as core/csv.h reads it). Throws satsim::InputError("file:line:col:
 // column: message") on a wrong header, a wrong field count, malformed quoting, or a field
 // that is not a number (integers for the integer columns). `file` names the source in errors.
 std::vector<StepRecord> parse_step_csv(std::string_view text, const std::string& file);
-std::vector<StepRecord> read_step_csv(const std::filesystem::path& path);
 
 }  // namespace satsim::car

@@ -4,7 +4,7 @@
 // and runner/ can read logs without linking the physics.
 //
 // The CSV form of a log has exactly these columns, in this order, with a header row
-// (see kStepRecordColumns); write_step_csv / read_step_csv live with the simulator.
+// (see kStepRecordColumns); format_step_csv / parse_step_csv live with the simulator.
 
 #include <array>
 #include <cstdint>

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 
 #include "core/input_error.h"
 #include "tests/support/input_error_of.h"
@@ -76,15 +75,6 @@ TEST(StepLog, RoundTripIsExact) {
     EXPECT_NEAR(back[i].time_s, records[i].time_s, 5e-9 * records[i].time_s);
     EXPECT_NEAR(back[i].foot_force_N, records[i].foot_force_N, 1e-7);
   }
-}
-
-TEST(StepLog, FileRoundTrip) {
-  const auto path = std::filesystem::temp_directory_path() / "satsim_step_log_test.csv";
-  const auto records = sample_records();
-  write_step_csv(path, records);
-  const auto back = read_step_csv(path);
-  EXPECT_EQ(format_step_csv(back), format_step_csv(records));
-  std::filesystem::remove(path);
 }
 
 std::string error_of(const std::string& text) {
