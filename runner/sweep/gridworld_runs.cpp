@@ -106,9 +106,11 @@ SweepSummary run_sweeps(const std::vector<SweepPart>& parts, const SweepRunOptio
           steps_before = n.env_steps;
           learners_resumed.fetch_add(counted);
         }
-        eta.start(k, LearnerEta::now_s(), threads);
-        eo.eta = &eta;  // told every learner's steps before each progress call
-        eo.eta_run = k;
+        if (options.progress) {  // timed only when shown: counting the steps scans every slot
+          eta.start(k, LearnerEta::now_s(), threads);
+          eo.eta = &eta;  // told every learner's steps before each progress call
+          eo.eta_run = k;
+        }
         eo.progress = [&](std::size_t done, std::size_t) {
           if (done > counted) {  // a resumed run's first reports are its checkpoint's learners
             learners_made.fetch_add(done - counted);
